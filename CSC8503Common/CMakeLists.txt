@@ -1,0 +1,19 @@
+# The engine library: maths, transforms, objects, the world, collision volumes and ray tests.
+# No GL, no assets, no script: the renderer and the game depend on this, never the reverse.
+add_library(CSC8503Common STATIC
+    Maths/Matrix3.cpp
+    Maths/Matrix4.cpp
+    Maths/Quaternion.cpp
+    Maths/Plane.cpp
+    Ray.cpp
+    CollisionVolume.cpp
+    Camera.cpp
+    Transform.cpp
+    GameObject.cpp
+    RayPrimitives.cpp
+    RayShapes.cpp
+    CameraRays.cpp
+    GameWorld.cpp
+)
+target_include_directories(CSC8503Common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(CSC8503Common PRIVATE ncl_warnings)

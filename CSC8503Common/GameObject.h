@@ -1,0 +1,59 @@
+#pragma once
+#include "CollisionVolume.h"
+#include "Layers.h"
+#include "Maths/Vector4.h"
+#include "Transform.h"
+
+#include <memory>
+#include <string>
+
+namespace NCL::CSC8503 {
+    // A thing in the world: a name, a Transform, an optional collision volume that it owns, a
+    // colour for drawing, a layer for queries, an active flag and the ID its GameWorld gave it.
+    class GameObject {
+    public:
+        explicit GameObject(std::string name = "");
+        virtual ~GameObject();
+        GameObject(const GameObject&) = delete;
+        GameObject& operator=(const GameObject&) = delete;
+
+        // Takes ownership; nullptr removes the volume (the object can then not be hit).
+        void SetBoundingVolume(std::unique_ptr<CollisionVolume> vol) { boundingVolume = std::move(vol); }
+        // Tutorial form: takes ownership of `vol` (allocated with new).
+        void SetBoundingVolume(CollisionVolume* vol) { boundingVolume.reset(vol); }
+        const CollisionVolume* GetBoundingVolume() const { return boundingVolume.get(); }
+
+        Transform& GetTransform() { return transform; }
+        const Transform& GetTransform() const { return transform; }
+        const Transform& GetConstTransform() const { return transform; }
+
+        const std::string& GetName() const { return name; }
+        void SetName(std::string n) { name = std::move(n); }
+
+        // Inactive objects are skipped by every query (and by the renderer).
+        bool IsActive() const { return isActive; }
+        void SetActive(bool active) { isActive = active; }
+
+        // Layer index in [0, 31] (Layers.h); out-of-range values are clamped into it.
+        int GetLayer() const { return layer; }
+        void SetLayer(int l) { layer = l < 0 ? 0 : (l >= MaxLayers ? MaxLayers - 1 : l); }
+
+        // RGBA in [0, 1], used by the renderer. Default white.
+        const Maths::Vector4& GetColour() const { return colour; }
+        void SetColour(const Maths::Vector4& c) { colour = c; }
+
+        // The ID given by GameWorld::AddGameObject (unique in that world, increasing with each
+        // addition, never reused); -1 while the object is in no world.
+        int GetWorldID() const { return worldID; }
+        void SetWorldID(int id) { worldID = id; }
+
+    protected:
+        Transform transform;
+        std::unique_ptr<CollisionVolume> boundingVolume;
+        std::string name;
+        Maths::Vector4 colour{1.0f, 1.0f, 1.0f, 1.0f};
+        int worldID = -1;
+        int layer = Layer::Default;
+        bool isActive = true;
+    };
+}
