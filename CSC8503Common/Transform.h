@@ -26,10 +26,12 @@ namespace NCL::CSC8503 {
         const Vector3& GetScale() const { return scale; }
         const Matrix4& GetMatrix() const { return matrix; }
 
-        // The object's axes in world space, read from the model matrix as the tutorial describes:
-        // right = +X column, up = +Y column, forward = -Z column, each normalised (so a scaled
-        // model matrix still gives unit directions). The tutorial's text reads forward from the
-        // third ROW, which is the inverse rotation; the column is correct for M * v matrices.
+        // The object's axes in world space, unit length: right = +X, up = +Y, forward = -Z of the
+        // orientation. For a positive scale these are the model matrix's columns normalised, as
+        // the tutorial reads them (BuildRayFromModelMatrix does exactly that); taking them from the
+        // orientation keeps them right for zero or negative scale too. The tutorial's text reads
+        // forward from the third ROW, which is the inverse rotation; for M * v matrices it is the
+        // third COLUMN.
         Vector3 GetRight() const;
         Vector3 GetUp() const;
         Vector3 GetForward() const;

@@ -1,0 +1,7 @@
+#include "GameObject.h"
+
+using namespace NCL::CSC8503;
+
+GameObject::GameObject(std::string objectName) : name(std::move(objectName)) {}
+
+GameObject::~GameObject() = default;

@@ -1,0 +1,29 @@
+#include "Transform.h"
+
+using namespace NCL::CSC8503;
+
+Transform& Transform::SetPosition(const Vector3& worldPos) {
+    position = worldPos;
+    UpdateMatrix();
+    return *this;
+}
+
+Transform& Transform::SetOrientation(const Quaternion& worldOrientation) {
+    orientation = worldOrientation.Normalised();
+    UpdateMatrix();
+    return *this;
+}
+
+Transform& Transform::SetScale(const Vector3& worldScale) {
+    scale = worldScale;
+    UpdateMatrix();
+    return *this;
+}
+
+void Transform::UpdateMatrix() {
+    matrix = Matrix4::Translation(position) * Matrix4(orientation) * Matrix4::Scale(scale);
+}
+
+Vector3 Transform::GetRight() const { return orientation * Vector3(1, 0, 0); }
+Vector3 Transform::GetUp() const { return orientation * Vector3(0, 1, 0); }
+Vector3 Transform::GetForward() const { return orientation * Vector3(0, 0, -1); }
