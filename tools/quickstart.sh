@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Set up, build and run, from a fresh Debian 12 machine.
+#   tools/quickstart.sh demo   installs what is missing, builds, runs the demo on its default input
+#   tools/quickstart.sh test   installs what is missing, builds, runs the whole test suite
+# Installs with apt when run as root; otherwise prints the exact apt line and exits 3.
+# With CI=true it builds the "ci" preset (warnings are errors), else "default".
+# Exit codes: 0 success; 2 bad usage; 3 packages missing and not root; else the failing step's code.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+mode=${1:-}
+case "$mode" in
+    demo | test) ;;
+    *) echo "usage: $0 demo|test" >&2; exit 2 ;;
+esac
+
+packages=(
+    build-essential cmake ninja-build pkg-config
+    libgtest-dev libglm-dev
+    libstb-dev zlib1g-dev libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
+    libcli11-dev nlohmann-json3-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    if [ "$(id -u)" -ne 0 ]; then
+        echo "Missing packages. Install them with:" >&2
+        echo "  sudo apt-get update && sudo apt-get install -y --no-install-recommends ${missing[*]}" >&2
+        exit 3
+    fi
+    echo "Installing: ${missing[*]}"
+    apt-get update -q
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+preset=default
+[ "${CI:-}" = "true" ] && preset=ci
+
+cmake --preset "$preset"
+cmake --build --preset "$preset"
+
+if [ "$mode" = demo ]; then
+    "build/$preset/CSC8503/world-query-example"
+else
+    ctest --preset "$preset" --parallel "$(nproc)"
+fi
