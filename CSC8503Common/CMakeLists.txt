@@ -14,6 +14,11 @@ add_library(CSC8503Common STATIC
     RayShapes.cpp
     CameraRays.cpp
     GameWorld.cpp
+    Debug.cpp
+    CameraControl.cpp
+    Input/Keyboard.cpp
+    Input/Mouse.cpp
+    Input/KeyNames.cpp
 )
 target_include_directories(CSC8503Common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(CSC8503Common PRIVATE ncl_warnings)

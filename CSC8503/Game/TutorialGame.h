@@ -1,0 +1,108 @@
+#pragma once
+// The tutorial's game, headless: a world of cubes, spheres, rotated cubes and capsules above a
+// floor; a camera flown with WASD + mouse; Q toggles select mode, where a left click casts a ray
+// from the mouse and selects what it hits (green); K casts a sight ray along the selected
+// object's forward axis and marks what it sees (magenta); M cycles the layer mask the mouse ray
+// uses; L locks the camera to the selected object; F1 resets the world, F2 the camera.
+// It reads input and writes the world and Debug lines/text; it never draws (GameTechRenderer
+// does), so it runs and is tested without GL.
+#include "Debug.h"
+#include "GameWorld.h"
+#include "Input/InputState.h"
+#include "RayEvent.h"
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace NCL::CSC8503 {
+    // The layers objects of the default world are put on (Further Work 1).
+    namespace GameLayer {
+        constexpr int Floor = 8;
+        constexpr int Cubes = 9;
+        constexpr int Spheres = 10;
+        constexpr int Capsules = 11;
+    }
+
+    class TutorialGame {
+    public:
+        // A named layer mask the M key cycles through.
+        struct MaskChoice {
+            const char* name;
+            LayerMask mask;
+        };
+
+        static constexpr Vector4 SelectedColour{0.0f, 1.0f, 0.0f, 1.0f};  // green, as the tutorial
+        static constexpr Vector4 SeenColour{1.0f, 0.0f, 1.0f, 1.0f};      // magenta
+        static constexpr float RayLineSeconds = 3.0f;  // how long a cast ray stays drawn
+
+        // `seed` fixes the world's layout: the same seed gives the same world every run.
+        explicit TutorialGame(unsigned seed = 1234);
+
+        // One frame: camera (when not in select mode), keys, selection, sight ray, locked camera,
+        // on-screen text. `screenSize` is the window in pixels. Debug lines and text for this
+        // frame are recorded; the caller draws them and then calls Debug::UpdateRenderables(dt).
+        void UpdateGame(float dt, const InputState& input, const Vector2& screenSize);
+
+        GameWorld& GetWorld() { return world; }
+        const GameWorld& GetWorld() const { return world; }
+        GameObject* GetSelectedObject() const { return selectionObject; }
+        GameObject* GetSeenObject() const { return seenObject; }
+        GameObject* GetLockedObject() const { return lockedObject; }
+        bool InSelectionMode() const { return inSelectionMode; }
+        const MaskChoice& GetMouseMask() const;
+        int GetFrame() const { return frame; }
+
+        // Rays cast since the last call, oldest first; the list is emptied.
+        std::vector<RayEvent> TakeRayEvents();
+        // The last ray cast (mouse or sight), if any.
+        const RayEvent* GetLastRayEvent() const { return hasLastEvent ? &lastEvent : nullptr; }
+
+        // The tutorial's defaults: position (-60, 40, 60), pitch -15, yaw 315, near 0.1, far 500.
+        void InitCamera();
+        // Clears and rebuilds the default world from the seed; selection and lock are cleared.
+        void InitWorld();
+
+        static const std::vector<MaskChoice>& MaskChoices();
+
+    protected:
+        void UpdateKeys(const Keyboard& keyboard);
+        bool SelectObject(const InputState& input, const Vector2& screenSize);
+        void CastSightRay();
+        void UpdateLockedCamera();
+        void PrintHelp() const;
+
+        void InitMixedGridWorld(int numRows, int numCols, float rowSpacing, float colSpacing);
+        GameObject* AddFloorToWorld(const Vector3& position);
+        GameObject* AddSphereToWorld(const std::string& name, const Vector3& position, float radius);
+        GameObject* AddCubeToWorld(const std::string& name, const Vector3& position, const Vector3& dimensions);
+        GameObject* AddOBBToWorld(const std::string& name, const Vector3& position, const Vector3& dimensions,
+                                  const Quaternion& orientation);
+        GameObject* AddCapsuleToWorld(const std::string& name, const Vector3& position, float halfHeight,
+                                      float radius);
+        GameObject* AddObject(std::unique_ptr<GameObject> o, const Vector4& colour);
+
+        void RecordRay(RayEvent::Source source, const Vector2& pixel, const Ray& ray, const RaycastSettings& settings,
+                       bool hit, const RayCollision& collision);
+        void SetSelected(GameObject* o);
+        void SetSeen(GameObject* o);
+        void RefreshColour(GameObject* o);
+
+        GameWorld world;
+        unsigned seed;
+        int frame = 0;
+        bool inSelectionMode = false;
+        size_t maskIndex = 0;
+
+        GameObject* selectionObject = nullptr;
+        GameObject* seenObject = nullptr;
+        GameObject* lockedObject = nullptr;
+        Vector3 lockedOffset{0.0f, 14.0f, 20.0f};
+        float selectionDistance = 0.0f;
+
+        std::unordered_map<const GameObject*, Vector4> baseColours;  // colour before highlighting
+        std::vector<RayEvent> pendingEvents;
+        RayEvent lastEvent;
+        bool hasLastEvent = false;
+    };
+}

@@ -1,0 +1,96 @@
+#pragma once
+// Mouse state for one frame, with the tutorial framework's (NCL) semantics:
+//   ButtonDown    - the button is down this frame.
+//   ButtonHeld    - down this frame AND the frame before.
+//   ButtonPressed - down this frame but not the frame before: true on exactly one frame per
+//                   press, however long the button is then held. Use it for "click" actions;
+//                   the tutorial's SelectObject uses ButtonDown and so re-casts every held frame.
+//   GetAbsolutePosition - the pointer in window pixels, origin at the TOP-LEFT corner, +y down;
+//                   kept inside [0, bounds.x] x [0, bounds.y] once bounds are set.
+//   GetRelativePosition - this frame's motion, raw motion times the sensitivity (NCL's default
+//                   0.07), so Camera::UpdateCamera turns by that many degrees; zero on a frame
+//                   with no motion. Warping the pointer (SetAbsolutePosition) is not motion.
+//   GetWheelMovement / WheelMoved - wheel notches this frame (+ away from the user); zero and
+//                   false on a frame with no wheel movement.
+//
+// Set programmatically (the script runner does this): UpdateFrameState() once at the start of
+// each frame, then the setters for whatever happened in that frame. Plain data; copyable.
+#include "Maths/Vector2.h"
+
+#include <array>
+
+namespace NCL {
+    enum class MouseButtons {
+        LEFT   = 0,
+        RIGHT  = 1,
+        MIDDLE = 2,
+        FOUR   = 3,
+        FIVE   = 4,
+        MAXVAL = 5   // not a button
+    };
+
+    constexpr int MOUSE_BUTTON_MAX = static_cast<int>(MouseButtons::MAXVAL);
+
+    class Mouse {
+    public:
+        using Vector2 = Maths::Vector2;
+
+        // NCL's default: Camera::UpdateCamera turns 0.07 degrees per raw count of motion.
+        static constexpr float DefaultSensitivity = 0.07f;
+
+        Mouse() = default;
+
+        // Queries. A value that is not a button (MAXVAL) reads as up.
+        bool ButtonDown(MouseButtons button) const;
+        bool ButtonHeld(MouseButtons button) const;
+        bool ButtonPressed(MouseButtons button) const;
+
+        Vector2 GetAbsolutePosition() const { return absolutePosition; }
+        Vector2 GetRelativePosition() const { return relativePosition; }
+        bool WheelMoved() const { return frameWheel != 0; }
+        int GetWheelMovement() const { return frameWheel; }
+        float GetSensitivity() const { return sensitivity; }
+
+        // Sets whether the button is down in the current frame. Ignores MAXVAL.
+        void SetButtonState(MouseButtons button, bool down);
+
+        // Warps the pointer to pos (window pixels, top-left origin), clamped to the bounds if
+        // set. Produces no relative motion. Non-finite components are ignored (left as they were).
+        void SetAbsolutePosition(const Vector2& pos);
+
+        // The window's size in pixels: from now on the absolute position is clamped to
+        // [0, bounds.x] x [0, bounds.y] (the current position is clamped at once). Components
+        // must be finite and >= 0; other values are ignored.
+        void SetAbsolutePositionBounds(const Vector2& bounds);
+
+        // Physical motion of `rawDelta` counts this frame: the relative position grows by
+        // rawDelta * sensitivity, and the pointer moves by rawDelta (clamped to the bounds).
+        // Calls within one frame accumulate. Non-finite deltas are ignored.
+        void AddMotion(const Vector2& rawDelta);
+
+        // `notches` of wheel movement this frame; calls within one frame accumulate.
+        void AddWheelMovement(int notches);
+
+        // Non-finite or negative values are ignored.
+        void SetSensitivity(float amount);
+
+        // Starts a new frame: this frame's button states become "the frame before" (buttons
+        // stay down until changed), and the relative motion and wheel movement reset to zero.
+        void UpdateFrameState();
+
+        // Releases every button in the current frame; positions are kept.
+        void ReleaseAll();
+
+    private:
+        Vector2 Clamped(const Vector2& pos) const;
+
+        std::array<bool, MOUSE_BUTTON_MAX> buttons{};      // down this frame
+        std::array<bool, MOUSE_BUTTON_MAX> holdButtons{};  // down the frame before
+        Vector2 absolutePosition;
+        Vector2 relativePosition;
+        Vector2 bounds;
+        bool hasBounds = false;
+        int frameWheel = 0;
+        float sensitivity = DefaultSensitivity;
+    };
+}
