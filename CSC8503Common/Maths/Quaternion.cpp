@@ -57,7 +57,8 @@ Quaternion Quaternion::EulerAnglesToQuaternion(float pitch, float yaw, float rol
 Vector3 Quaternion::ToEuler() const {
     // R = Ry(yaw) Rx(pitch) Rz(roll) has m12 = -sin(pitch), (m10, m11) = cos(pitch) (sin, cos)(roll).
     // Yaw is then read from R Rz(-roll) = Ry(yaw) Rx(pitch), whose (m00, m20) = (cos, -sin)(yaw), so
-    // that near gimbal lock (cos(pitch) -> 0) the yaw absorbs whatever roll was read.
+    // that near gimbal lock (cos(pitch) -> 0) the yaw absorbs whatever roll was read; at the lock
+    // itself (cos(pitch) at rounding level) roll is taken as 0 and the whole turn is yaw.
     const Matrix3 m = ToMatrix3();
     const float cosPitch = std::sqrt(m(1, 0) * m(1, 0) + m(1, 1) * m(1, 1));
     const float pitch = std::atan2(-m(1, 2), cosPitch);
