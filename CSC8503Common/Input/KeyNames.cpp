@@ -1,7 +1,6 @@
 #include "InputNames.h"
 
 #include <array>
-#include <utility>
 
 using namespace NCL;
 

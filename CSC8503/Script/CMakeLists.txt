@@ -1,0 +1,11 @@
+# The demo script language: parser and frame runner.
+add_library(CSC8503Script STATIC
+    EditDistance.cpp
+    ScriptCommand.cpp
+    ScriptLexer.cpp
+    ScriptOutputNames.cpp
+    ScriptParser.cpp
+    ScriptRunner.cpp
+)
+target_include_directories(CSC8503Script PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(CSC8503Script PUBLIC CSC8503Common PRIVATE ncl_warnings)
