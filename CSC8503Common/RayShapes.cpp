@@ -126,9 +126,15 @@ bool CollisionDetection::RayCapsuleIntersection(const Ray& r, const Transform& w
     const float b = o.x * d.x + o.z * d.z;
     const float c = o.x * o.x + o.z * o.z - r2;
     if (a > 0.0f && b < 0.0f && c >= 0.0f) {
-        const float disc = b * b - a * c;  // a t^2 + 2 b t + c = 0
+        // |o + t d|^2 = r^2 in the XZ plane, in the closest-approach form used for spheres: the
+        // discriminant from the distance of the line to the axis, the near root as c / (a t_far).
+        const float tClosest = -b / a;
+        const float vx = o.x + d.x * tClosest;
+        const float vz = o.z + d.z * tClosest;
+        const float disc = r2 - (vx * vx + vz * vz);
         if (disc >= 0.0f) {
-            const float t = c / (-b + std::sqrt(disc));  // the near root, (-b - sqrt(disc)) / a
+            const float tFar = tClosest + std::sqrt(disc / a);
+            const float t = c / (a * tFar);
             if (std::fabs(o.y + d.y * t) <= h) {
                 best = t;
             }

@@ -1,0 +1,9 @@
+ncl_add_test_area(CollisionTests
+    SevenRayPatternTests.cpp
+    RayBoxTests.cpp
+    RayOBBTests.cpp
+    RayCapsuleTests.cpp
+    RaySphereTests.cpp
+    RayPlaneTests.cpp
+    RayTriangleTests.cpp
+    RayIntersectionTests.cpp)
