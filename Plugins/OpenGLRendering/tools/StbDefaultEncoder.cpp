@@ -1,0 +1,31 @@
+#include "StbDefaultEncoder.h"
+
+#include <cstdlib>
+
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STBI_WRITE_NO_STDIO
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#endif
+#include <stb_image_write.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+namespace NCL::Rendering::Tools {
+    bool EncodeWithStbDefaults(const Image& image, std::vector<std::uint8_t>& out) {
+        int length = 0;
+        unsigned char* png = stbi_write_png_to_mem(image.rgba.data(), static_cast<int>(image.RowBytes()), image.width,
+                                                   image.height, 4, &length);
+        if (!png) {
+            return false;
+        }
+        out.assign(png, png + length);
+        STBIW_FREE(png);
+        return true;
+    }
+}

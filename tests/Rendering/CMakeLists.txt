@@ -1,0 +1,11 @@
+ncl_add_test_area(RenderingTests
+    AtomicFileTests.cpp
+    GLFunctionsTests.cpp
+    HeadlessContextTests.cpp
+    ImageTests.cpp
+    OffscreenFramebufferTests.cpp
+    OGLShaderTests.cpp
+    PNGWriterTests.cpp
+)
+target_link_libraries(RenderingTests PRIVATE OpenGLRendering)
+target_compile_definitions(RenderingTests PRIVATE NCL_RENDERING_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,0 +1,9 @@
+#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 colour;
+out vec3 vertexColour;
+
+void main() {
+    gl_Position = vec4(position, 1.0);
+    vertexColour = colour;
+}
