@@ -1,0 +1,9 @@
+ncl_add_test_area(WorldTests
+    CameraRayTests.cpp
+    GameWorldTests.cpp
+    LayerFilterTests.cpp
+    MouseRayPickTests.cpp
+    TransformTests.cpp
+    TutorialRaycastTests.cpp
+    WorldRaycastPropertyTests.cpp
+)
