@@ -67,7 +67,8 @@ void TutorialGame::InitMixedGridWorld(int numRows, int numCols, float rowSpacing
     // type can be clicked.
     std::mt19937 rng(seed);
     std::uniform_int_distribution<int> coin(0, 1);
-    std::uniform_real_distribution<float> angle(15.0f, 75.0f);
+    std::uniform_real_distribution<float> yaw(0.0f, 360.0f);
+    std::uniform_real_distribution<float> tilt(-10.0f, 10.0f);  // near level, so sight rays cross the grid
     const float sphereRadius = 1.0f;
     const Vector3 cubeDims(1, 1, 1);
     for (int x = 0; x < numCols; ++x) {
@@ -78,7 +79,9 @@ void TutorialGame::InitMixedGridWorld(int numRows, int numCols, float rowSpacing
             const bool heads = coin(rng) != 0;
             if (special && heads) {
                 std::snprintf(name, sizeof name, "obb-%d-%d", x, z);
-                const Quaternion q = Quaternion::EulerAnglesToQuaternion(angle(rng), angle(rng), 0.0f);
+                const float pitch = tilt(rng);
+                const float roll = tilt(rng);
+                const Quaternion q = Quaternion::EulerAnglesToQuaternion(pitch, yaw(rng), roll);
                 AddOBBToWorld(name, position, cubeDims, q);
             } else if (special) {
                 std::snprintf(name, sizeof name, "capsule-%d-%d", x, z);
