@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Set up, build and run, from a fresh Debian 12 machine.
-#   tools/quickstart.sh demo   installs what is missing, builds, runs the demo on its default input
+#   tools/quickstart.sh demo   installs what is missing, builds, runs the demo on its default
+#                              script (Assets/Scripts/demo.txt), writing PNGs and events.jsonl to out/
 #   tools/quickstart.sh test   installs what is missing, builds, runs the whole test suite
 # Installs with apt when run as root; otherwise prints the exact apt line and exits 3.
 # With CI=true it builds the "ci" preset (warnings are errors), else "default".
@@ -42,7 +43,7 @@ cmake --preset "$preset"
 cmake --build --preset "$preset"
 
 if [ "$mode" = demo ]; then
-    "build/$preset/CSC8503/world-query-example"
+    "build/$preset/CSC8503/csc8503-demo" Assets/Scripts/demo.txt --out out
 else
     ctest --preset "$preset" --parallel "$(nproc)"
 fi

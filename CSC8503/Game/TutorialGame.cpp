@@ -288,6 +288,9 @@ void TutorialGame::SetSelected(GameObject* o) {
     if (lockedObject && lockedObject != o) {
         lockedObject = nullptr;
     }
+    if (o != previous) {
+        SetSeen(nullptr);  // what the old selection could see says nothing about the new one
+    }
     RefreshColour(previous);
     RefreshColour(o);
 }

@@ -1,11 +1,21 @@
 #pragma once
-// A GLSL program from a vertex and a fragment shader, loaded from files (Assets/Shaders/) or
-// given as source text. Compile and link errors come back as a status in the compiler's
-// "file:line:column: message" form, whatever the driver's own log format:
-//   Assets/Shaders/scene.frag:12:7: error: `colour' undeclared
+// A GLSL program from a vertex, an optional geometry and a fragment shader, loaded from files
+// (Assets/Shaders/) or given as source text.
+//
+// Failures come back as a Status that names the file and line, whatever the driver's log format
+// (Mesa "0:12(7): error: ...", NVIDIA "0(12) : error C0000: ...", the Khronos reference / AMD /
+// Intel "ERROR: 0:12: ..."), one line per message, in the compiler's form:
+//   Assets/Shaders/scene.frag:12:7: error: `colour' undeclared      (Mesa gives the column)
+//   Assets/Shaders/scene.frag:12: error C1008: undefined variable   (NVIDIA, reference: no column)
+// A file that cannot be read gives "<path>: <strerror>" ("...: No such file or directory").
+// A link failure gives "<vertex> + [<geometry> + ]<fragment>: link failed" and the log, one
+// message a line. Nothing is asserted and no exception escapes. On any failure the program held
+// before is kept (an empty shader stays empty, Program() == 0).
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 
 #include "GLFunctions.h"
 #include "RenderStatus.h"
@@ -20,28 +30,43 @@ namespace NCL::Rendering {
         OGLShader& operator=(const OGLShader&) = delete;
         ~OGLShader() { Destroy(); }
 
-        // Reads both files, then as LoadSource with the paths as names. A file that cannot be
-        // read fails with "<path>: <strerror>". On any failure the previous program is kept.
-        Status Load(const std::filesystem::path& vertexFile, const std::filesystem::path& fragmentFile);
-        // Compiles and links; `vertexName` and `fragmentName` label the errors.
+        // Reads `directory`/`vertexFile`, `directory`/`fragmentFile` and, when `geometryFile` is
+        // not empty, `directory`/`geometryFile`, then compiles and links them as LoadSource does
+        // with the joined paths as names. Replaces the program held only on success.
+        Status Load(const std::filesystem::path& directory, std::string_view vertexFile,
+                    std::string_view fragmentFile, std::string_view geometryFile = {});
+        // Compiles and links source text; the names label the errors. The geometry stage is
+        // used when `geometrySource` is not empty. Replaces the program held only on success.
         Status LoadSource(std::string_view vertexSource, std::string_view vertexName, std::string_view fragmentSource,
-                          std::string_view fragmentName);
+                          std::string_view fragmentName, std::string_view geometrySource = {},
+                          std::string_view geometryName = {});
         void Destroy();
 
         bool IsLoaded() const { return program != 0; }
         GLuint Program() const { return program; }
         void Bind() const { gl.glUseProgram(program); }
-        // glGetUniformLocation; -1 for a uniform the program lacks (or the compiler removed).
-        GLint Uniform(const char* name) const { return gl.glGetUniformLocation(program, name); }
+        // glGetUniformLocation, cached per program; -1 for a uniform the program lacks (or the
+        // compiler removed), and for every name while nothing is loaded.
+        GLint Uniform(const char* name) const;
 
     private:
+        struct StageSource {
+            GLenum stage;
+            std::string_view source;
+            std::string_view name;
+        };
+        // Stages in pipeline order (vertex, geometry, fragment).
+        Status Build(std::span<const StageSource> stages);
+
         const GLFunctions& gl;
         GLuint program = 0;
+        mutable std::unordered_map<std::string, GLint> uniforms;
     };
 
-    // Rewrites a GLSL info log so that every message line reads "<name>:<line>[:<column>]: ...".
-    // Understands Mesa ("0:12(7): error: ..."), NVIDIA ("0(12) : error C1008: ...") and the
-    // Khronos reference / AMD / Intel form ("ERROR: 0:12: ..."); other lines get "<name>: "
-    // prefixed. Empty lines are dropped; the result has no trailing newline.
+    // Rewrites a GLSL info log so that every line that carries a source location reads
+    // "<name>:<line>[:<column>]: <message>", the column only where the driver gives one (Mesa).
+    // A severity the driver puts before the location ("ERROR: 0:12: x") becomes "error: " /
+    // "warning: " after it. Other lines get "<name>: " prefixed. Empty lines are dropped and
+    // trailing blanks trimmed; the result has no trailing newline.
     std::string FormatShaderLog(std::string_view log, std::string_view name);
 }

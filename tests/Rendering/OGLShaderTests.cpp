@@ -35,7 +35,7 @@ class ShaderOnEachBackend : public testing::TestWithParam<const char*> {};
 TEST_P(ShaderOnEachBackend, GoodFilesCompileLinkAndExposeUniforms) {
     NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
     OGLShader shader(context->GL());
-    const Status status = shader.Load(OGLShaderTests::kShaders / "colour.vert", OGLShaderTests::kShaders / "colour.frag");
+    const Status status = shader.Load(OGLShaderTests::kShaders, "colour.vert", "colour.frag");
     ASSERT_TRUE(status.IsOk()) << status.Message();
     EXPECT_TRUE(shader.IsLoaded());
     EXPECT_GE(shader.Uniform("brightness"), 0);
@@ -46,7 +46,7 @@ TEST_P(ShaderOnEachBackend, MissingFileIsNamedWithTheSystemReason) {
     NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
     OGLShader shader(context->GL());
     const auto missing = OGLShaderTests::kShaders / "missing.frag";
-    const Status status = shader.Load(OGLShaderTests::kShaders / "colour.vert", missing);
+    const Status status = shader.Load(OGLShaderTests::kShaders, "colour.vert", "missing.frag");
     ASSERT_FALSE(status.IsOk());
     EXPECT_EQ(status.Message(), missing.string() + ": No such file or directory");
     EXPECT_FALSE(shader.IsLoaded());
@@ -56,10 +56,9 @@ TEST_P(ShaderOnEachBackend, CompileErrorNamesTheFileAndLine) {
     NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
     OGLShader shader(context->GL());
     const auto bad = OGLShaderTests::kShaders / "undeclared.frag";
-    const Status status = shader.Load(OGLShaderTests::kShaders / "colour.vert", bad);
+    const Status status = shader.Load(OGLShaderTests::kShaders, "colour.vert", "undeclared.frag");
     ASSERT_FALSE(status.IsOk());
-    EXPECT_EQ(status.Message().rfind(bad.string() + ": compile failed:\n", 0), 0u) << status.Message();
-    EXPECT_NE(status.Message().find("\n" + bad.string() + ":6:"), std::string::npos) << status.Message();
+    EXPECT_EQ(status.Message().rfind(bad.string() + ":6:", 0), 0u) << status.Message();
     EXPECT_NE(status.Message().find("vertexColor"), std::string::npos) << status.Message();
 }
 
@@ -68,7 +67,7 @@ TEST_P(ShaderOnEachBackend, LinkErrorNamesBothFiles) {
     OGLShader shader(context->GL());
     const auto vert = OGLShaderTests::kShaders / "colour.vert";
     const auto frag = OGLShaderTests::kShaders / "mismatch.frag";
-    const Status status = shader.Load(vert, frag);
+    const Status status = shader.Load(OGLShaderTests::kShaders, "colour.vert", "mismatch.frag");
     ASSERT_FALSE(status.IsOk());
     EXPECT_EQ(status.Message().rfind(vert.string() + " + " + frag.string() + ": link failed", 0), 0u) << status.Message();
 }
@@ -76,10 +75,81 @@ TEST_P(ShaderOnEachBackend, LinkErrorNamesBothFiles) {
 TEST_P(ShaderOnEachBackend, FailedReloadKeepsThePreviousProgram) {
     NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
     OGLShader shader(context->GL());
-    ASSERT_TRUE(shader.Load(OGLShaderTests::kShaders / "colour.vert", OGLShaderTests::kShaders / "colour.frag").IsOk());
+    ASSERT_TRUE(shader.Load(OGLShaderTests::kShaders, "colour.vert", "colour.frag").IsOk());
     const GLuint program = shader.Program();
-    EXPECT_FALSE(shader.Load(OGLShaderTests::kShaders / "colour.vert", OGLShaderTests::kShaders / "undeclared.frag").IsOk());
+    EXPECT_FALSE(shader.Load(OGLShaderTests::kShaders, "colour.vert", "undeclared.frag").IsOk());
     EXPECT_EQ(shader.Program(), program);
+}
+
+// vertex -> geometry (pass-through triangle) -> fragment; the fragment input exists only as a
+// geometry output, so the program links only with the geometry stage in place.
+namespace OGLShaderTests {
+    constexpr const char* kGeomVertex = "#version 330 core\n"
+                                        "layout(location = 0) in vec3 position;\n"
+                                        "out vec3 vertexColour;\n"
+                                        "void main() { gl_Position = vec4(position, 1.0); vertexColour = position; }\n";
+    constexpr const char* kGeometry = "#version 330 core\n"
+                                      "layout(triangles) in;\n"
+                                      "layout(triangle_strip, max_vertices = 3) out;\n"
+                                      "in vec3 vertexColour[];\n"
+                                      "out vec3 geometryColour;\n"
+                                      "void main() {\n"
+                                      "    for (int i = 0; i < 3; ++i) {\n"
+                                      "        gl_Position = gl_in[i].gl_Position;\n"
+                                      "        geometryColour = vertexColour[i];\n"
+                                      "        EmitVertex();\n"
+                                      "    }\n"
+                                      "    EndPrimitive();\n"
+                                      "}\n";
+    constexpr const char* kBadGeometry = "#version 330 core\n"
+                                         "layout(triangles) in;\n"
+                                         "layout(triangle_strip, max_vertices = 3) out;\n"
+                                         "void main() {\n"
+                                         "    EmitVertex() oops;\n"
+                                         "}\n";
+    constexpr const char* kGeomFragment = "#version 330 core\n"
+                                          "in vec3 geometryColour;\n"
+                                          "uniform float brightness;\n"
+                                          "out vec4 fragColour;\n"
+                                          "void main() { fragColour = vec4(geometryColour * brightness, 1.0); }\n";
+}
+
+TEST_P(ShaderOnEachBackend, GeometrySourceLinksBetweenVertexAndFragment) {
+    NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
+    OGLShader shader(context->GL());
+    const Status status = shader.LoadSource(OGLShaderTests::kGeomVertex, "g.vert", OGLShaderTests::kGeomFragment,
+                                            "g.frag", OGLShaderTests::kGeometry, "g.geom");
+    ASSERT_TRUE(status.IsOk()) << status.Message();
+    EXPECT_GE(shader.Uniform("brightness"), 0);
+
+    OGLShader withoutGeometry(context->GL());
+    const Status unlinked =
+        withoutGeometry.LoadSource(OGLShaderTests::kGeomVertex, "g.vert", OGLShaderTests::kGeomFragment, "g.frag");
+    ASSERT_FALSE(unlinked.IsOk());
+    EXPECT_EQ(unlinked.Message().rfind("g.vert + g.frag: link failed", 0), 0u) << unlinked.Message();
+}
+
+TEST_P(ShaderOnEachBackend, GeometryCompileErrorNamesTheGeometryAndKeepsTheProgram) {
+    NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
+    OGLShader shader(context->GL());
+    ASSERT_TRUE(shader.LoadSource(OGLShaderTests::kGeomVertex, "g.vert", OGLShaderTests::kGeomFragment, "g.frag",
+                                  OGLShaderTests::kGeometry, "g.geom")
+                    .IsOk());
+    const GLuint program = shader.Program();
+    const Status status = shader.LoadSource(OGLShaderTests::kGeomVertex, "g.vert", OGLShaderTests::kGeomFragment,
+                                            "g.frag", OGLShaderTests::kBadGeometry, "bad.geom");
+    ASSERT_FALSE(status.IsOk());
+    EXPECT_EQ(status.Message().rfind("bad.geom:5:", 0), 0u) << status.Message();
+    EXPECT_EQ(shader.Program(), program);
+}
+
+TEST_P(ShaderOnEachBackend, MissingGeometryFileIsNamedWithTheSystemReason) {
+    NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
+    OGLShader shader(context->GL());
+    const Status status = shader.Load(OGLShaderTests::kShaders, "colour.vert", "colour.frag", "missing.geom");
+    ASSERT_FALSE(status.IsOk());
+    EXPECT_EQ(status.Message(), (OGLShaderTests::kShaders / "missing.geom").string() + ": No such file or directory");
+    EXPECT_FALSE(shader.IsLoaded());
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, ShaderOnEachBackend, testing::ValuesIn(RenderingTestSupport::kConcreteBackends),

@@ -1,0 +1,7 @@
+#version 330 core
+in vec4 vertColour;
+out vec4 fragColour;
+
+void main() {
+    fragColour = vertColour;
+}

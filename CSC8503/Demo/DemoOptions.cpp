@@ -1,0 +1,50 @@
+#include "DemoOptions.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <regex>
+
+using namespace NCL::CSC8503;
+
+int NCL::CSC8503::ParseDemoOptions(int argc, char** argv, DemoOptions& out) {
+    CLI::App app{"Runs the CSC8503 raycasting demo on a script of input and writes PNGs and an event log."};
+    app.footer("Exit codes: 0 success; 1 an expect line failed; 2 bad usage or bad script; "
+               "3 no GL backend or assets missing/broken; 4 an output could not be written.\n"
+               "Environment: NCL_GL replaces --gl auto (the MUJOCO_GL convention).");
+    std::string size;
+    app.add_option("script", out.script, "Script of input (default: Assets/Scripts/demo.txt)");
+    app.add_option("--out", out.outDir, "Output folder for PNGs, events.jsonl (created if missing)")
+        ->capture_default_str();
+    app.add_option("--gl", out.gl, "OpenGL backend")
+        ->check(CLI::IsMember({"auto", "egl-device", "egl-surfaceless", "osmesa"}))
+        ->capture_default_str();
+    app.add_option("--size", size, "Window size WxH in pixels (a script's window line wins), default 1280x720");
+    app.add_option("--dump-scene", out.dumpScene, "Write the world (camera and objects) as JSON to FILE after the run");
+    app.add_option("--assets", out.assets, "Asset folder (Shaders/, Textures/, Scripts/)");
+    app.add_option("--msaa", out.msaa, "Multisample count for screenshots: 1 (off) or 4")
+        ->check(CLI::IsMember({1, 4}))
+        ->capture_default_str();
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? ExitSuccess : ExitBadUsage;
+    }
+    if (!size.empty()) {
+        static const std::regex sizePattern("([0-9]{1,5})x([0-9]{1,5})");
+        std::smatch m;
+        if (!std::regex_match(size, m, sizePattern)) {
+            std::fprintf(stderr, "--size: '%s' is not WIDTHxHEIGHT (e.g. 1280x720)\n", size.c_str());
+            return ExitBadUsage;
+        }
+        out.width = std::stoi(m[1]);
+        out.height = std::stoi(m[2]);
+        if (out.width < 1 || out.height < 1 || out.width > 16384 || out.height > 16384) {
+            std::fprintf(stderr, "--size: %dx%d is outside 1x1..16384x16384\n", out.width, out.height);
+            return ExitBadUsage;
+        }
+        out.sizeGiven = true;
+    }
+    return -1;
+}

@@ -1,0 +1,31 @@
+#pragma once
+// The demo's command line:
+//   csc8503-demo [SCRIPT] [--out DIR] [--gl auto|egl-device|egl-surfaceless|osmesa] [--size WxH]
+//                [--dump-scene FILE] [--assets DIR] [--msaa N]
+#include <string>
+
+namespace NCL::CSC8503 {
+    // Exit codes, documented in the README and --help.
+    enum ExitCode : int {
+        ExitSuccess = 0,         // the script ran and every expectation held
+        ExitExpectFailed = 1,    // the script ran but an `expect` line did not hold
+        ExitBadUsage = 2,        // bad command line or a bad script (nothing was run)
+        ExitBadEnvironment = 3,  // no GL backend works, or the assets (shaders) are missing or broken
+        ExitIOFailure = 4        // an output (folder, PNG, log, scene dump) could not be written
+    };
+
+    struct DemoOptions {
+        std::string script;       // empty: the default script in the asset folder
+        std::string outDir = "out";
+        std::string gl = "auto";
+        int width = 1280;
+        int height = 720;
+        bool sizeGiven = false;
+        std::string dumpScene;    // empty: no dump
+        std::string assets;       // empty: the compiled-in asset folder
+        int msaa = 4;
+    };
+
+    // Parses argv. Returns -1 to go on, else the exit code to stop with (0 after --help).
+    int ParseDemoOptions(int argc, char** argv, DemoOptions& out);
+}

@@ -1,0 +1,11 @@
+#pragma once
+#include "DemoOptions.h"
+
+namespace NCL::CSC8503 {
+    // Runs the demo as the command line asked: checks the whole script, creates the output folder,
+    // a GL context and the renderer, then plays the script frame by frame through TutorialGame,
+    // writing events.jsonl, the screenshots and pick maps, and checking the expectations.
+    // Prints each file written and a summary line to stdout, each failure to stderr naming the
+    // place. Returns an ExitCode.
+    int RunDemo(const DemoOptions& options);
+}

@@ -1,0 +1,44 @@
+#include "Expectations.h"
+
+#include <cmath>
+#include <cstdio>
+
+using namespace NCL::CSC8503;
+
+namespace {
+    std::string Quoted(const std::string& name) { return name.empty() ? "nothing" : "'" + name + "'"; }
+}
+
+bool NCL::CSC8503::CheckExpectation(const ScriptCommand& expect, const TutorialGame& game, std::string& why) {
+    const RayEvent* last = game.GetLastRayEvent();
+    switch (expect.type) {
+        case ScriptCommandType::ExpectSelected: {
+            const GameObject* selected = game.GetSelectedObject();
+            const std::string actual = selected ? selected->GetName() : "";
+            why = "selected " + Quoted(actual);
+            return actual == expect.name;
+        }
+        case ScriptCommandType::ExpectHit: {
+            if (!last) {
+                why = "no ray has been cast yet";
+                return false;
+            }
+            const std::string actual = last->hit ? last->objectName : "";
+            why = last->hit ? "the last ray hit " + Quoted(actual) : "the last ray missed";
+            return actual == expect.name;
+        }
+        case ScriptCommandType::ExpectDistance: {
+            if (!last || !last->hit) {
+                why = last ? "the last ray missed" : "no ray has been cast yet";
+                return false;
+            }
+            char text[96];
+            std::snprintf(text, sizeof text, "the last ray hit at distance %.6g", last->collision.rayDistance);
+            why = text;
+            return std::fabs(last->collision.rayDistance - expect.distance) <= expect.tolerance;
+        }
+        default:
+            why = "not an expectation";
+            return false;
+    }
+}

@@ -1,0 +1,462 @@
+#include "GameTechRenderer.h"
+
+#include "AABBVolume.h"
+#include "CapsuleVolume.h"
+#include "Debug.h"
+#include "OBBVolume.h"
+#include "OverlayGeometry.h"
+#include "SphereVolume.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <string>
+
+using namespace NCL;
+using namespace NCL::CSC8503;
+using namespace NCL::Rendering;
+
+namespace {
+    // Line width in pixels on a picture `height` rows tall: 2.5 at 720.
+    float LineWidth(int height) { return std::max(1.5f, static_cast<float>(height) * (2.5f / 720.0f)); }
+
+    struct Bounds {
+        Vector3 min{FLT_MAX, FLT_MAX, FLT_MAX};
+        Vector3 max{-FLT_MAX, -FLT_MAX, -FLT_MAX};
+        bool Empty() const { return min.x > max.x; }
+        void Add(const Vector3& p) {
+            min = Vector3::Min(min, p);
+            max = Vector3::Max(max, p);
+        }
+    };
+
+    // The world-space box around an object's volume (conservative for rotated shapes).
+    Bounds ObjectBounds(const GameObject& o) {
+        const CollisionVolume* v = o.GetBoundingVolume();
+        const Vector3 p = o.GetTransform().GetPosition();
+        const Matrix4 r(o.GetTransform().GetOrientation());
+        Vector3 extent;
+        switch (v->type) {
+            case VolumeType::AABB:
+                extent = static_cast<const AABBVolume*>(v)->GetHalfDimensions();
+                break;
+            case VolumeType::OBB: {
+                const Vector3 h = static_cast<const OBBVolume*>(v)->GetHalfDimensions();
+                for (int axis = 0; axis < 3; ++axis) {
+                    extent += Vector3::Abs(r.GetColumn(axis).ToVector3()) * h[axis];
+                }
+                break;
+            }
+            case VolumeType::Sphere: {
+                const float rad = static_cast<const SphereVolume*>(v)->GetRadius();
+                extent = Vector3(rad, rad, rad);
+                break;
+            }
+            case VolumeType::Capsule: {
+                const float hh = std::max(static_cast<const CapsuleVolume*>(v)->GetHalfHeight(),
+                                          static_cast<const CapsuleVolume*>(v)->GetRadius());
+                extent = Vector3(hh, hh, hh);
+                break;
+            }
+            default:
+                break;
+        }
+        Bounds b;
+        b.Add(p - extent);
+        b.Add(p + extent);
+        return b;
+    }
+
+    void SetMatrix(const GLFunctions& gl, GLint location, const Matrix4& m) {
+        gl.glUniformMatrix4fv(location, 1, GL_FALSE, m.array);
+    }
+    void SetVector3(const GLFunctions& gl, GLint location, const Vector3& v) {
+        const float f[3] = {v.x, v.y, v.z};
+        gl.glUniform3fv(location, 1, f);
+    }
+    void SetVector4(const GLFunctions& gl, GLint location, const Vector4& v) {
+        const float f[4] = {v.x, v.y, v.z, v.w};
+        gl.glUniform4fv(location, 1, f);
+    }
+}
+
+GameTechRenderer::GameTechRenderer(HeadlessContext& context, const GameTechRendererOptions& options)
+    : context(context), gl(context.GL()), options(options), frameBuffer(gl), pickBuffer(gl), sceneShader(gl),
+      shadowShader(gl), pickShader(gl), lineShader(gl), overlayShader(gl), cubeMesh(gl), sphereMesh(gl),
+      checkerboard(gl), lineStream(gl), overlayStream(gl) {}
+
+GameTechRenderer::~GameTechRenderer() {
+    if (shadowFBO) gl.glDeleteFramebuffers(1, &shadowFBO);
+    if (shadowTexture) gl.glDeleteTextures(1, &shadowTexture);
+}
+
+Status GameTechRenderer::Create(HeadlessContext& context, const GameTechRendererOptions& options,
+                                std::unique_ptr<GameTechRenderer>& out) {
+    std::unique_ptr<GameTechRenderer> r(new GameTechRenderer(context, options));
+    if (Status s = r->Init(); !s) {
+        return s;
+    }
+    out = std::move(r);
+    return Status::Ok();
+}
+
+Status GameTechRenderer::Init() {
+    const std::filesystem::path shaders = options.assetDir / "Shaders";
+    if (Status s = sceneShader.Load(shaders, "scene.vert", "scene.frag"); !s) return s;
+    if (Status s = shadowShader.Load(shaders, "shadow.vert", "shadow.frag"); !s) return s;
+    if (Status s = pickShader.Load(shaders, "pick.vert", "pick.frag"); !s) return s;
+    if (Status s = lineShader.Load(shaders, "debugline.vert", "debugline.frag", "debugline.geom"); !s) return s;
+    if (Status s = overlayShader.Load(shaders, "overlay.vert", "overlay.frag"); !s) return s;
+    if (Status s = checkerboard.Load(options.assetDir / "Textures" / "checkerboard.png"); !s) return s;
+    if (Status s = cubeMesh.Upload(MeshGeneration::Cube()); !s) return s;
+    if (Status s = sphereMesh.Upload(MeshGeneration::Sphere()); !s) return s;
+
+    lineStream.Create({{MeshAttribute::Position, 3}, {MeshAttribute::Colour, 4}});
+    overlayStream.Create({{MeshAttribute::Position, 2}, {MeshAttribute::Colour, 4}});
+
+    const int size = std::max(options.shadowMapSize, 16);
+    gl.glGenTextures(1, &shadowTexture);
+    gl.glBindTexture(GL_TEXTURE_2D, shadowTexture);
+    gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size, size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    gl.glBindTexture(GL_TEXTURE_2D, 0);
+    gl.glGenFramebuffers(1, &shadowFBO);
+    gl.glBindFramebuffer(GL_FRAMEBUFFER, shadowFBO);
+    gl.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadowTexture, 0);
+    gl.glDrawBuffer(GL_NONE);
+    gl.glReadBuffer(GL_NONE);
+    const GLenum complete = gl.glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    gl.glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (complete != GL_FRAMEBUFFER_COMPLETE) {
+        return Status::Error("shadow map framebuffer incomplete (status 0x" + std::to_string(complete) + ")");
+    }
+    options.shadowMapSize = size;
+    if (Status s = Resize(options.width, options.height); !s) return s;
+    return CheckGL("renderer set-up");
+}
+
+Status GameTechRenderer::Resize(int width, int height) {
+    if (Status s = frameBuffer.Create(width, height, options.samples); !s) return s;
+    if (Status s = pickBuffer.Create(width, height, 1); !s) return s;
+    options.width = width;
+    options.height = height;
+    return Status::Ok();
+}
+
+Status GameTechRenderer::CheckGL(const char* what) const {
+    const GLenum error = gl.glGetError();
+    if (error == GL_NO_ERROR) {
+        return Status::Ok();
+    }
+    while (gl.glGetError() != GL_NO_ERROR) {
+    }
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "0x%04X", error);
+    return Status::Error(std::string(what) + ": GL error " + hex);
+}
+
+const OGLMesh* GameTechRenderer::CapsuleMesh(float halfHeight, float radius) {
+    auto key = std::make_pair(halfHeight, radius);
+    auto it = capsuleMeshes.find(key);
+    if (it != capsuleMeshes.end()) {
+        return it->second.get();
+    }
+    auto mesh = std::make_unique<OGLMesh>(gl);
+    if (!mesh->Upload(MeshGeneration::Capsule(halfHeight, radius))) {
+        return nullptr;
+    }
+    return capsuleMeshes.emplace(key, std::move(mesh)).first->second.get();
+}
+
+std::vector<GameTechRenderer::DrawItem> GameTechRenderer::CollectDrawItems(const GameWorld& world) {
+    std::vector<DrawItem> items;
+    items.reserve(world.GetObjectCount());
+    for (const auto& owned : world.GetObjects()) {
+        const GameObject& o = *owned;
+        const CollisionVolume* v = o.GetBoundingVolume();
+        if (!o.IsActive() || !v) {
+            continue;
+        }
+        const Transform& t = o.GetTransform();
+        const Matrix4 translation = Matrix4::Translation(t.GetPosition());
+        const Matrix4 rotation(t.GetOrientation());
+        switch (v->type) {
+            case VolumeType::AABB:
+                items.push_back({&o, &cubeMesh,
+                                 translation * Matrix4::Scale(static_cast<const AABBVolume*>(v)->GetHalfDimensions())});
+                break;
+            case VolumeType::OBB:
+                items.push_back({&o, &cubeMesh, translation * rotation *
+                                                    Matrix4::Scale(static_cast<const OBBVolume*>(v)->GetHalfDimensions())});
+                break;
+            case VolumeType::Sphere: {
+                const float r = static_cast<const SphereVolume*>(v)->GetRadius();
+                items.push_back({&o, &sphereMesh, translation * rotation * Matrix4::Scale(Vector3(r, r, r))});
+                break;
+            }
+            case VolumeType::Capsule: {
+                const auto* c = static_cast<const CapsuleVolume*>(v);
+                if (const OGLMesh* mesh = CapsuleMesh(c->GetHalfHeight(), c->GetRadius())) {
+                    items.push_back({&o, mesh, translation * rotation});
+                }
+                break;
+            }
+            default:
+                break;  // no drawing for mesh or compound volumes yet
+        }
+    }
+    return items;
+}
+
+void GameTechRenderer::FitLight(const std::vector<DrawItem>& items) {
+    const Vector3 dir = options.lightDirection.Normalised();
+    Bounds casters;
+    Bounds all;
+    for (const DrawItem& item : items) {
+        const Bounds b = ObjectBounds(*item.object);
+        all.Add(b.min);
+        all.Add(b.max);
+        if (item.object->GetLayer() != options.floorLayer) {
+            casters.Add(b.min);
+            casters.Add(b.max);
+        }
+    }
+    if (casters.Empty()) {
+        casters = all;
+    }
+    if (all.Empty()) {
+        lightViewProj = Matrix4();
+        return;
+    }
+    const Vector3 centre = (casters.min + casters.max) * 0.5f;
+    const Vector3 up = std::fabs(dir.y) > 0.99f ? Vector3(0, 0, 1) : Vector3(0, 1, 0);
+    const Matrix4 view = Matrix4::BuildViewMatrix(centre - dir * 10.0f, centre, up);
+    auto corners = [](const Bounds& b, auto&& f) {
+        for (int i = 0; i < 8; ++i) {
+            f(Vector3(i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y, i & 4 ? b.max.z : b.min.z));
+        }
+    };
+    Bounds lightCasters;
+    corners(casters, [&](const Vector3& p) { lightCasters.Add(view * p); });
+    Bounds lightAll;
+    corners(all, [&](const Vector3& p) { lightAll.Add(view * p); });
+    const float margin = 1.0f;
+    const Matrix4 proj = Matrix4::Orthographic(lightCasters.min.x - margin, lightCasters.max.x + margin,
+                                               lightCasters.min.y - margin, lightCasters.max.y + margin,
+                                               -lightAll.max.z - margin, -lightAll.min.z + margin);
+    lightViewProj = proj * view;
+}
+
+void GameTechRenderer::DrawShadowMap(const std::vector<DrawItem>& items) {
+    gl.glBindFramebuffer(GL_FRAMEBUFFER, shadowFBO);
+    gl.glViewport(0, 0, options.shadowMapSize, options.shadowMapSize);
+    gl.glEnable(GL_DEPTH_TEST);
+    gl.glDepthFunc(GL_LESS);
+    gl.glDepthMask(GL_TRUE);
+    gl.glClearDepth(1.0);
+    gl.glClear(GL_DEPTH_BUFFER_BIT);
+    gl.glDisable(GL_CULL_FACE);
+    gl.glEnable(GL_POLYGON_OFFSET_FILL);
+    gl.glPolygonOffset(2.0f, 4.0f);
+    shadowShader.Bind();
+    SetMatrix(gl, shadowShader.Uniform("lightViewProjMatrix"), lightViewProj);
+    const GLint model = shadowShader.Uniform("modelMatrix");
+    for (const DrawItem& item : items) {
+        SetMatrix(gl, model, item.model);
+        item.mesh->Draw();
+    }
+    gl.glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void GameTechRenderer::DrawScene(const std::vector<DrawItem>& items, const Matrix4& viewProj, const Vector3& cameraPos) {
+    gl.glEnable(GL_DEPTH_TEST);
+    gl.glDepthFunc(GL_LESS);
+    gl.glDepthMask(GL_TRUE);
+    gl.glEnable(GL_CULL_FACE);
+    gl.glCullFace(GL_BACK);
+    gl.glFrontFace(GL_CCW);
+    gl.glDisable(GL_BLEND);
+
+    sceneShader.Bind();
+    const OGLShader& s = sceneShader;
+    SetMatrix(gl, s.Uniform("viewProjMatrix"), viewProj);
+    const Matrix4 bias = Matrix4::Translation(Vector3(0.5f, 0.5f, 0.5f)) * Matrix4::Scale(Vector3(0.5f, 0.5f, 0.5f));
+    SetMatrix(gl, s.Uniform("shadowMatrix"), bias * lightViewProj);
+    SetVector3(gl, s.Uniform("lightDirection"), -options.lightDirection.Normalised());
+    SetVector3(gl, s.Uniform("lightColour"), options.lightColour);
+    SetVector3(gl, s.Uniform("cameraPos"), cameraPos);
+    const float texel = 1.0f / static_cast<float>(options.shadowMapSize);
+    gl.glUniform1f(s.Uniform("shadowTexel"), texel);
+    // One shadow-map texel in world units (the projection's x scale is 2 / width).
+    gl.glUniform1f(s.Uniform("normalOffset"), 2.0f / std::max(lightViewProj(0, 0), 1e-6f) * texel * 1.5f);
+    gl.glUniform1i(s.Uniform("diffuseTex"), 0);
+    gl.glUniform1i(s.Uniform("shadowTex"), 1);
+    checkerboard.Bind(0);
+    gl.glActiveTexture(GL_TEXTURE1);
+    gl.glBindTexture(GL_TEXTURE_2D, shadowTexture);
+
+    const GLint model = s.Uniform("modelMatrix");
+    const GLint normal = s.Uniform("normalMatrix");
+    const GLint colour = s.Uniform("objectColour");
+    const GLint strength = s.Uniform("textureStrength");
+    const GLint worldUV = s.Uniform("worldUVScale");
+    // The checkerboard texture holds 2x2 squares.
+    const float floorUV = 1.0f / (2.0f * std::max(options.floorSquareSize, 1e-3f));
+    for (const DrawItem& item : items) {
+        const bool floor = item.object->GetLayer() == options.floorLayer;
+        SetMatrix(gl, model, item.model);
+        SetMatrix(gl, normal, item.model.Inverse().Transposed());
+        SetVector4(gl, colour, item.object->GetColour());
+        gl.glUniform1f(strength, floor ? 1.0f : options.objectTextureStrength);
+        gl.glUniform1f(worldUV, floor ? floorUV : 0.0f);
+        item.mesh->Draw();
+    }
+    gl.glActiveTexture(GL_TEXTURE1);
+    gl.glBindTexture(GL_TEXTURE_2D, 0);
+    gl.glActiveTexture(GL_TEXTURE0);
+    gl.glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void GameTechRenderer::DrawDebugLines(const Matrix4& viewProj) {
+    const auto& lines = Debug::GetDebugLines();
+    if (lines.empty()) {
+        return;
+    }
+    lineVertices.clear();
+    lineVertices.reserve(lines.size() * 14);
+    for (const Debug::DebugLineEntry& l : lines) {
+        const Vector4& c = l.colour;
+        lineVertices.insert(lineVertices.end(), {l.start.x, l.start.y, l.start.z, c.x, c.y, c.z, c.w,
+                                                 l.end.x, l.end.y, l.end.z, c.x, c.y, c.z, c.w});
+    }
+    gl.glEnable(GL_DEPTH_TEST);
+    gl.glDepthFunc(GL_LEQUAL);
+    gl.glDepthMask(GL_FALSE);
+    gl.glDisable(GL_CULL_FACE);
+    lineShader.Bind();
+    SetMatrix(gl, lineShader.Uniform("viewProjMatrix"), viewProj);
+    const float viewport[2] = {static_cast<float>(options.width), static_cast<float>(options.height)};
+    gl.glUniform2fv(lineShader.Uniform("viewportSize"), 1, viewport);
+    gl.glUniform1f(lineShader.Uniform("lineWidth"), LineWidth(options.height));
+    gl.glUniform1f(lineShader.Uniform("depthBias"), 0.0002f);
+    lineStream.Draw(GL_LINES, lineVertices);
+    gl.glDepthMask(GL_TRUE);
+}
+
+void GameTechRenderer::DrawOverlay(const RenderFrameOptions& frame) {
+    overlayVertices.clear();
+    if (frame.debugText) {
+        const float scale = Overlay::TextScale(options.height);
+        for (const Debug::DebugStringEntry& e : Debug::GetDebugStrings()) {
+            Overlay::AppendText(overlayVertices, e.text, Overlay::ScreenToPixels(e.position, options.width, options.height),
+                                scale, e.colour);
+        }
+    }
+    if (frame.cursor) {
+        Overlay::AppendCursor(overlayVertices, *frame.cursor, std::max(1.0f, static_cast<float>(options.height) / 720.0f * 1.5f));
+    }
+    if (overlayVertices.empty()) {
+        return;
+    }
+    gl.glDisable(GL_DEPTH_TEST);
+    gl.glDisable(GL_CULL_FACE);
+    gl.glEnable(GL_BLEND);
+    gl.glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    overlayShader.Bind();
+    SetMatrix(gl, overlayShader.Uniform("projMatrix"),
+              Matrix4::Orthographic(0.0f, static_cast<float>(options.width), static_cast<float>(options.height), 0.0f,
+                                    -1.0f, 1.0f));
+    overlayStream.Draw(GL_TRIANGLES, overlayVertices);
+    gl.glDisable(GL_BLEND);
+}
+
+Status GameTechRenderer::Render(const GameWorld& world, const RenderFrameOptions& frame) {
+    const std::vector<DrawItem> items = CollectDrawItems(world);
+    const Camera& camera = world.GetMainCamera();
+    const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
+    const Matrix4 viewProj = camera.BuildProjectionMatrix(aspect) * camera.BuildViewMatrix();
+
+    gl.glDisable(GL_DITHER);
+    gl.glDisable(GL_SCISSOR_TEST);
+    FitLight(items);
+    DrawShadowMap(items);
+
+    frameBuffer.Bind();
+    const Vector4& sky = options.skyColour;
+    gl.glClearColor(sky.x, sky.y, sky.z, 1.0f);
+    gl.glClearDepth(1.0);
+    gl.glDepthMask(GL_TRUE);
+    gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    DrawScene(items, viewProj, camera.GetPosition());
+    if (frame.debugLines) {
+        DrawDebugLines(viewProj);
+    }
+    DrawOverlay(frame);
+    gl.glUseProgram(0);
+    return CheckGL("GameTechRenderer::Render");
+}
+
+Status GameTechRenderer::ReadPixels(Image& out) {
+    if (Status s = frameBuffer.Read(out); !s) {
+        return s;
+    }
+    return CheckGL("GameTechRenderer::ReadPixels");
+}
+
+std::array<std::uint8_t, 3> GameTechRenderer::EncodePickID(int worldID) {
+    const std::uint32_t v = static_cast<std::uint32_t>(worldID + 1);
+    return {static_cast<std::uint8_t>(v & 0xFF), static_cast<std::uint8_t>((v >> 8) & 0xFF),
+            static_cast<std::uint8_t>((v >> 16) & 0xFF)};
+}
+
+int GameTechRenderer::DecodePickID(const std::uint8_t* rgba) {
+    const int v = rgba[0] | (rgba[1] << 8) | (rgba[2] << 16);
+    return v - 1;
+}
+
+int GameTechRenderer::PickIDAt(const Image& pickMap, int x, int y) {
+    if (x < 0 || y < 0 || x >= pickMap.width || y >= pickMap.height) {
+        return -1;
+    }
+    return DecodePickID(pickMap.Pixel(x, y));
+}
+
+Status GameTechRenderer::RenderPickMap(const GameWorld& world, Image& out) {
+    const std::vector<DrawItem> items = CollectDrawItems(world);
+    const Camera& camera = world.GetMainCamera();
+    const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
+    const Matrix4 viewProj = camera.BuildProjectionMatrix(aspect) * camera.BuildViewMatrix();
+
+    gl.glDisable(GL_DITHER);
+    gl.glDisable(GL_BLEND);
+    pickBuffer.Bind();
+    gl.glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    gl.glClearDepth(1.0);
+    gl.glDepthMask(GL_TRUE);
+    gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.glEnable(GL_DEPTH_TEST);
+    gl.glDepthFunc(GL_LESS);
+    gl.glEnable(GL_CULL_FACE);
+    gl.glCullFace(GL_BACK);
+    pickShader.Bind();
+    SetMatrix(gl, pickShader.Uniform("viewProjMatrix"), viewProj);
+    const GLint model = pickShader.Uniform("modelMatrix");
+    const GLint colour = pickShader.Uniform("pickColour");
+    for (const DrawItem& item : items) {
+        const auto c = EncodePickID(item.object->GetWorldID());
+        SetMatrix(gl, model, item.model);
+        SetVector4(gl, colour, Vector4(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, 1.0f));
+        item.mesh->Draw();
+    }
+    gl.glUseProgram(0);
+    if (Status s = pickBuffer.Read(out); !s) {
+        return s;
+    }
+    frameBuffer.Bind();
+    return CheckGL("GameTechRenderer::RenderPickMap");
+}

@@ -1,0 +1,155 @@
+#pragma once
+// Draws a GameWorld and the Debug lines and text into an off-screen framebuffer: the picture the
+// user looks at, and a pick map that shows which object covers each pixel.
+//
+//   auto ctx = CreateHeadlessContext("auto").context;          // current on this thread
+//   std::unique_ptr<GameTechRenderer> r;
+//   Status s = GameTechRenderer::Create(*ctx, {.width = 1280, .height = 720}, r);
+//   s = r->Render(world, {.cursor = Vector2(640, 360)});      // world + Debug + cursor
+//   Image frame; s = r->ReadPixels(frame);                     // row 0 = top
+//   Image pick;  s = r->RenderPickMap(world, pick);
+//   int id = GameTechRenderer::PickIDAt(pick, x, y);           // world ID, -1 background
+//
+// What is drawn. Every active object with a collision volume, by volume type, at the VOLUME's
+// size and the object's position (and orientation, except for an AABB, which never rotates), so
+// the drawing is what a ray hits: AABB/OBB as a box of the half dimensions, sphere of the
+// radius, capsule built for its half height and radius. The Transform's scale is not used (with
+// TutorialGame's scales it would give the same sizes for boxes and spheres). Objects without a
+// volume are not drawn. Lighting: Blinn-Phong, one directional light plus a sky/ground ambient,
+// shadow mapped (depth map from the light fitted to the non-floor objects, 3x3 PCF). Colour is
+// the object's colour times the checkerboard texture: fully on objects of the floor layer (in
+// world-space squares), faintly elsewhere. Debug lines are screen-space quads (2.5 px at 720
+// rows, scaled with the height), depth tested; Debug::Print text in the tutorial's 0-100
+// coordinates, with its colour and a dark outline; the cursor arrow on top of everything.
+//
+// Output is deterministic for a given driver: the same world gives byte-identical pixels.
+// The context passed to Create must stay current while the renderer is used and destroyed.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "GameWorld.h"
+#include "HeadlessContext.h"
+#include "Image.h"
+#include "OffscreenFramebuffer.h"
+#include "OGLMesh.h"
+#include "OGLShader.h"
+#include "OGLTexture.h"
+#include "RenderStatus.h"
+#include "TutorialGame.h"
+
+#ifndef NCL_ASSET_DIR
+#define NCL_ASSET_DIR "Assets/"
+#endif
+
+namespace NCL::CSC8503 {
+    struct GameTechRendererOptions {
+        int width = 1280;
+        int height = 720;
+        int samples = 4;             // MSAA for the picture (the pick map is never multisampled)
+        int shadowMapSize = 2048;
+        // Holds Shaders/ and Textures/ (never the current directory unless asked).
+        std::filesystem::path assetDir = NCL_ASSET_DIR;
+        Maths::Vector4 skyColour{0.53f, 0.72f, 0.90f, 1.0f};
+        // The direction light travels (towards the scene); normalised on use.
+        Maths::Vector3 lightDirection{0.45f, -1.0f, -0.3f};
+        Maths::Vector3 lightColour{0.85f, 0.82f, 0.75f};
+        // Objects on this layer get the full checkerboard and do not set the shadow map's extent.
+        int floorLayer = GameLayer::Floor;
+        float objectTextureStrength = 0.12f;  // how much checkerboard shows on other objects
+        float floorSquareSize = 4.0f;         // world units per checkerboard square on the floor
+    };
+
+    struct RenderFrameOptions {
+        bool debugLines = true;                // Debug::GetDebugLines()
+        bool debugText = true;                 // Debug::GetDebugStrings()
+        std::optional<Maths::Vector2> cursor;  // mouse pixel (top-left origin) to mark
+    };
+
+    class GameTechRenderer {
+    public:
+        // Loads shaders and the checkerboard from options.assetDir and creates the framebuffers.
+        // Fails, naming the file or the GL object, without leaving a half-built renderer.
+        static Rendering::Status Create(Rendering::HeadlessContext& context, const GameTechRendererOptions& options,
+                                        std::unique_ptr<GameTechRenderer>& out);
+        ~GameTechRenderer();
+        GameTechRenderer(const GameTechRenderer&) = delete;
+        GameTechRenderer& operator=(const GameTechRenderer&) = delete;
+
+        // Recreates the framebuffers at a new size.
+        Rendering::Status Resize(int width, int height);
+        int Width() const { return options.width; }
+        int Height() const { return options.height; }
+
+        // Draws `world` through its main camera, then Debug lines, text and the cursor as asked.
+        // Fails with the GL error when the driver reports one.
+        Rendering::Status Render(const GameWorld& world, const RenderFrameOptions& frame = {});
+        // The last Render's picture (resolved), row 0 at the top.
+        Rendering::Status ReadPixels(Rendering::Image& out);
+
+        // The same view with every object in a flat colour encoding worldID + 1 (EncodePickID),
+        // 0 for the background: no lighting, MSAA, debug, text or cursor. Leaves the picture of
+        // the last Render untouched.
+        Rendering::Status RenderPickMap(const GameWorld& world, Rendering::Image& out);
+        // worldID + 1 as 24 bits: red the low byte, blue the high byte.
+        static std::array<std::uint8_t, 3> EncodePickID(int worldID);
+        // The world ID a pick-map pixel shows, -1 for the background.
+        static int DecodePickID(const std::uint8_t* rgba);
+        // DecodePickID of pixel (x, y) (top-left origin); -1 outside the image.
+        static int PickIDAt(const Rendering::Image& pickMap, int x, int y);
+
+        // The light's view-projection of the last Render (for tests and tools).
+        const Maths::Matrix4& LightViewProjection() const { return lightViewProj; }
+
+    private:
+        GameTechRenderer(Rendering::HeadlessContext& context, const GameTechRendererOptions& options);
+        Rendering::Status Init();
+
+        struct DrawItem {
+            const GameObject* object;
+            const Rendering::OGLMesh* mesh;
+            Maths::Matrix4 model;
+        };
+        // Meshes and model matrices for every drawable object, in world order.
+        std::vector<DrawItem> CollectDrawItems(const GameWorld& world);
+        const Rendering::OGLMesh* CapsuleMesh(float halfHeight, float radius);
+        void FitLight(const std::vector<DrawItem>& items);
+        void DrawShadowMap(const std::vector<DrawItem>& items);
+        void DrawScene(const std::vector<DrawItem>& items, const Matrix4& viewProj, const Vector3& cameraPos);
+        void DrawDebugLines(const Matrix4& viewProj);
+        void DrawOverlay(const RenderFrameOptions& frame);
+        Rendering::Status CheckGL(const char* what) const;
+
+        Rendering::HeadlessContext& context;
+        const Rendering::GLFunctions& gl;
+        GameTechRendererOptions options;
+
+        Rendering::OffscreenFramebuffer frameBuffer;
+        Rendering::OffscreenFramebuffer pickBuffer;
+        GLuint shadowFBO = 0;
+        GLuint shadowTexture = 0;
+
+        Rendering::OGLShader sceneShader;
+        Rendering::OGLShader shadowShader;
+        Rendering::OGLShader pickShader;
+        Rendering::OGLShader lineShader;
+        Rendering::OGLShader overlayShader;
+
+        Rendering::OGLMesh cubeMesh;
+        Rendering::OGLMesh sphereMesh;
+        std::map<std::pair<float, float>, std::unique_ptr<Rendering::OGLMesh>> capsuleMeshes;
+        Rendering::OGLTexture checkerboard;
+
+        Rendering::OGLVertexStream lineStream;
+        Rendering::OGLVertexStream overlayStream;
+        std::vector<float> lineVertices;
+        std::vector<float> overlayVertices;
+
+        Maths::Matrix4 lightViewProj;
+    };
+}
