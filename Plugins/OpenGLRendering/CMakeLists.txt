@@ -28,6 +28,7 @@ add_library(OpenGLRendering STATIC
     OffscreenFramebuffer.cpp
     OGLShader.cpp
     OSMesaHeadlessContext.cpp
+    SharedLibrary.cpp
     PNGWriter.cpp
 )
 target_include_directories(OpenGLRendering PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

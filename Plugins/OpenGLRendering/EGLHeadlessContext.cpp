@@ -5,17 +5,16 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
-#include <dlfcn.h>
 
 #include <cstdio>
 #include <map>
 #include <mutex>
 #include <string>
 #include <string_view>
-#include <type_traits>
 #include <vector>
 
 #include "HeadlessBackends.h"
+#include "SharedLibrary.h"
 
 namespace NCL::Rendering::Backends {
     namespace {
@@ -37,36 +36,26 @@ namespace NCL::Rendering::Backends {
             PFNEGLQUERYDEVICESTRINGEXTPROC QueryDeviceStringEXT = nullptr;
         };
 
-        // The library stays loaded for the life of the process: unloading a GL driver while its
-        // thread-local state or atexit handlers live is a known source of crashes at exit.
+        // The library stays loaded for the life of the process (SharedLibrary.h).
         bool LoadEGL(const std::string& library, EGLApi& egl, std::string& why) {
-            void* handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
-            if (!handle) {
-                const char* error = dlerror();
-                why = error ? error : (library + ": dlopen failed");
+            SharedLibrary lib;
+            if (!lib.Open(library, why)) {
                 return false;
             }
-            std::string missing;
-            auto symbol = [&](auto& slot, const char* name) {
-                slot = reinterpret_cast<std::remove_reference_t<decltype(slot)>>(dlsym(handle, name));
-                if (!slot) {
-                    missing += missing.empty() ? name : std::string(", ") + name;
-                }
-            };
-            symbol(egl.GetProcAddress, "eglGetProcAddress");
-            symbol(egl.GetError, "eglGetError");
-            symbol(egl.QueryString, "eglQueryString");
-            symbol(egl.Initialize, "eglInitialize");
-            symbol(egl.Terminate, "eglTerminate");
-            symbol(egl.BindAPI, "eglBindAPI");
-            symbol(egl.ChooseConfig, "eglChooseConfig");
-            symbol(egl.CreateContext, "eglCreateContext");
-            symbol(egl.DestroyContext, "eglDestroyContext");
-            symbol(egl.MakeCurrent, "eglMakeCurrent");
-            symbol(egl.CreatePbufferSurface, "eglCreatePbufferSurface");
-            symbol(egl.DestroySurface, "eglDestroySurface");
-            if (!missing.empty()) {
-                why = library + " lacks " + missing;
+            lib.Resolve(egl.GetProcAddress, "eglGetProcAddress");
+            lib.Resolve(egl.GetError, "eglGetError");
+            lib.Resolve(egl.QueryString, "eglQueryString");
+            lib.Resolve(egl.Initialize, "eglInitialize");
+            lib.Resolve(egl.Terminate, "eglTerminate");
+            lib.Resolve(egl.BindAPI, "eglBindAPI");
+            lib.Resolve(egl.ChooseConfig, "eglChooseConfig");
+            lib.Resolve(egl.CreateContext, "eglCreateContext");
+            lib.Resolve(egl.DestroyContext, "eglDestroyContext");
+            lib.Resolve(egl.MakeCurrent, "eglMakeCurrent");
+            lib.Resolve(egl.CreatePbufferSurface, "eglCreatePbufferSurface");
+            lib.Resolve(egl.DestroySurface, "eglDestroySurface");
+            if (!lib.Missing().empty()) {
+                why = library + " lacks " + lib.Missing();
                 return false;
             }
             egl.GetPlatformDisplayEXT =

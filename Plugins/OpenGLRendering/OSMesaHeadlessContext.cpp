@@ -1,12 +1,11 @@
 // The osmesa backend: Mesa's off-screen library opened with dlopen. <GL/osmesa.h> is not included
 // (it pulls in the legacy <GL/gl.h>, which clashes with <GL/glcorearb.h>); the few names needed
 // are declared here with the values of osmesa.h (Mesa 11.2 and later, a stable ABI).
-#include <dlfcn.h>
 
 #include <string>
-#include <type_traits>
 
 #include "HeadlessBackends.h"
+#include "SharedLibrary.h"
 
 namespace NCL::Rendering::Backends {
     namespace {
@@ -32,27 +31,18 @@ namespace NCL::Rendering::Backends {
             OSMesaProc (*GetProcAddress)(const char* name) = nullptr;
         };
 
-        // The library stays loaded for the life of the process (see EGLHeadlessContext.cpp).
+        // The library stays loaded for the life of the process (SharedLibrary.h).
         bool LoadOSMesa(const std::string& library, OSMesaApi& api, std::string& why) {
-            void* handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
-            if (!handle) {
-                const char* error = dlerror();
-                why = error ? error : (library + ": dlopen failed");
+            SharedLibrary lib;
+            if (!lib.Open(library, why)) {
                 return false;
             }
-            std::string missing;
-            auto symbol = [&](auto& slot, const char* name) {
-                slot = reinterpret_cast<std::remove_reference_t<decltype(slot)>>(dlsym(handle, name));
-                if (!slot) {
-                    missing += missing.empty() ? name : std::string(", ") + name;
-                }
-            };
-            symbol(api.CreateContextAttribs, "OSMesaCreateContextAttribs");
-            symbol(api.DestroyContext, "OSMesaDestroyContext");
-            symbol(api.MakeCurrent, "OSMesaMakeCurrent");
-            symbol(api.GetProcAddress, "OSMesaGetProcAddress");
-            if (!missing.empty()) {
-                why = library + " lacks " + missing + " (Mesa 11.2 or later is needed)";
+            lib.Resolve(api.CreateContextAttribs, "OSMesaCreateContextAttribs");
+            lib.Resolve(api.DestroyContext, "OSMesaDestroyContext");
+            lib.Resolve(api.MakeCurrent, "OSMesaMakeCurrent");
+            lib.Resolve(api.GetProcAddress, "OSMesaGetProcAddress");
+            if (!lib.Missing().empty()) {
+                why = library + " lacks " + lib.Missing() + " (Mesa 11.2 or later is needed)";
                 return false;
             }
             return true;
