@@ -8,10 +8,9 @@
 #include "AtomicFile.h"
 #include "PNGWriter.h"
 #include "SceneJson.h"
+#include <nlohmann/json.hpp>
 #include "ScriptRunner.h"
 #include "TutorialGame.h"
-
-#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -45,61 +44,110 @@ namespace {
         return script.fileName + ":" + std::to_string(c.line) + ":" + std::to_string(c.column);
     }
 
-}
+    // Everything a run holds once it has started: set up by Start, advanced frame by frame.
+    class DemoSession {
+    public:
+        explicit DemoSession(const DemoOptions& options) : options(options) {}
 
-int NCL::CSC8503::RunDemo(const DemoOptions& options) {
-    const fs::path assets = options.assets.empty() ? fs::path(NCL_ASSET_DIR) : fs::path(options.assets);
-    const std::string scriptPath = options.script.empty() ? (assets / "Scripts" / "demo.txt").string() : options.script;
+        // Parses the script, creates the output folder, the GL context, the renderer and the
+        // log, in that order, so that a bad script fails before anything is written.
+        // Returns -1 when ready, else the exit code.
+        int Start();
+        // Plays the whole script. Returns the exit code.
+        int Play();
 
-    // The whole script is checked before anything else happens.
-    ScriptParseOptions parseOptions;
-    parseOptions.defaultWindowWidth = options.width;
-    parseOptions.defaultWindowHeight = options.height;
-    ScriptParseResult parsed = LoadScript(scriptPath, parseOptions);
-    if (!parsed.Ok()) {
-        return Fail(ExitBadUsage, parsed.ErrorText());
+    private:
+        int ApplyBefore(const ScriptFrame& frame);
+        int Observe(const ScriptCommand& c, const InputState& input, bool& drawn);
+        int Finish();
+
+        const DemoOptions& options;
+        fs::path assets;
+        fs::path outDir;
+        std::unique_ptr<ScriptRunner> runner;
+        std::unique_ptr<HeadlessContext> context;
+        std::unique_ptr<GameTechRenderer> renderer;
+        EventLog log;
+        TutorialGame game;
+        RunTotals totals;
+        Image image;
+        int width = 0;
+        int height = 0;
+    };
+
+    int DemoSession::Start() {
+        assets = options.assets.empty() ? fs::path(NCL_ASSET_DIR) : fs::path(options.assets);
+        const std::string scriptPath =
+            options.script.empty() ? (assets / "Scripts" / "demo.txt").string() : options.script;
+
+        ScriptParseOptions parseOptions;
+        parseOptions.defaultWindowWidth = options.width;
+        parseOptions.defaultWindowHeight = options.height;
+        ScriptParseResult parsed = LoadScript(scriptPath, parseOptions);
+        if (!parsed.Ok()) {
+            return Fail(ExitBadUsage, parsed.ErrorText());
+        }
+        width = parsed.script.windowWidth;
+        height = parsed.script.windowHeight;
+        runner = std::make_unique<ScriptRunner>(std::move(parsed.script));
+
+        std::error_code ec;
+        outDir = options.outDir;
+        fs::create_directories(outDir, ec);
+        if (ec || !fs::is_directory(outDir)) {
+            return Fail(ExitIOFailure, options.outDir + ": cannot create output folder: " +
+                                           (ec ? ec.message() : std::string("not a directory")));
+        }
+
+        HeadlessContextResult created = CreateHeadlessContext(options.gl);
+        if (!created.context) {
+            return Fail(ExitBadEnvironment, created.status.Message());
+        }
+        context = std::move(created.context);
+        std::printf("OpenGL: %s\n", context->Info().Describe().c_str());
+
+        GameTechRendererOptions renderOptions;
+        renderOptions.width = width;
+        renderOptions.height = height;
+        renderOptions.samples = options.msaa;
+        renderOptions.assetDir = assets;
+        if (Status s = GameTechRenderer::Create(*context, renderOptions, renderer); !s) {
+            return Fail(ExitBadEnvironment, s.Message());
+        }
+        if (Status s = log.Open(outDir / "events.jsonl"); !s) {
+            return Fail(ExitIOFailure, s.Message());
+        }
+        Debug::Clear();  // Debug is process-wide: nothing from an earlier run in this process
+        return -1;
     }
-    Script script = std::move(parsed.script);
-    int width = script.windowWidth;
-    int height = script.windowHeight;
 
-    std::error_code ec;
-    const fs::path outDir(options.outDir);
-    fs::create_directories(outDir, ec);
-    if (ec || !fs::is_directory(outDir)) {
-        return Fail(ExitIOFailure, options.outDir + ": cannot create output folder: " +
-                                       (ec ? ec.message() : std::string("not a directory")));
+    int DemoSession::Play() {
+        InputState input;
+        ScriptFrame frame;
+        while (runner->NextFrame(input, frame)) {
+            if (const int code = ApplyBefore(frame); code >= 0) {
+                return code;
+            }
+            game.UpdateGame(frame.dt, input, Vector2(static_cast<float>(width), static_cast<float>(height)));
+            for (const RayEvent& e : game.TakeRayEvents()) {
+                ++totals.rays;
+                if (Status s = log.Append(e); !s) {
+                    return Fail(ExitIOFailure, s.Message());
+                }
+            }
+            bool drawn = false;  // only frames someone looks at are drawn; the pixels are the same
+            for (const ScriptCommand* c : frame.after) {
+                if (const int code = Observe(*c, input, drawn); code >= 0) {
+                    return code;
+                }
+            }
+            Debug::UpdateRenderables(frame.dt);
+            totals.frames = runner->FramesRun();
+        }
+        return Finish();
     }
 
-    HeadlessContextResult context = CreateHeadlessContext(options.gl);
-    if (!context.context) {
-        return Fail(ExitBadEnvironment, context.status.Message());
-    }
-    std::printf("OpenGL: %s\n", context.context->Info().Describe().c_str());
-
-    GameTechRendererOptions renderOptions;
-    renderOptions.width = width;
-    renderOptions.height = height;
-    renderOptions.samples = options.msaa;
-    renderOptions.assetDir = assets;
-    std::unique_ptr<GameTechRenderer> renderer;
-    if (Status s = GameTechRenderer::Create(*context.context, renderOptions, renderer); !s) {
-        return Fail(ExitBadEnvironment, s.Message());
-    }
-
-    EventLog log;
-    if (Status s = log.Open(outDir / "events.jsonl"); !s) {
-        return Fail(ExitIOFailure, s.Message());
-    }
-
-    TutorialGame game;
-    ScriptRunner runner(std::move(script));
-    const Script& running = runner.GetScript();
-    RunTotals totals;
-    InputState input;
-    ScriptFrame frame;
-    Image image;
-    while (runner.NextFrame(input, frame)) {
+    int DemoSession::ApplyBefore(const ScriptFrame& frame) {
         for (const ScriptCommand* c : frame.before) {
             if (c->type == ScriptCommandType::Window && (c->width != width || c->height != height)) {
                 width = c->width;
@@ -111,72 +159,80 @@ int NCL::CSC8503::RunDemo(const DemoOptions& options) {
                 game.GetWorld().GetMainCamera().SetPosition(c->position).SetPitch(c->pitch).SetYaw(c->yaw);
             }
         }
-        const Vector2 screen(static_cast<float>(width), static_cast<float>(height));
-        game.UpdateGame(frame.dt, input, screen);
-        for (const RayEvent& e : game.TakeRayEvents()) {
-            ++totals.rays;
-            if (Status s = log.Append(e); !s) {
-                return Fail(ExitIOFailure, s.Message());
-            }
-        }
-        bool drawn = false;  // draw only frames someone looks at; the pixels are the same
-        for (const ScriptCommand* c : frame.after) {
-            switch (c->type) {
-                case ScriptCommandType::Screenshot:
-                case ScriptCommandType::Pickmap: {
-                    const bool pick = c->type == ScriptCommandType::Pickmap;
-                    RenderFrameOptions frameOptions;
-                    frameOptions.cursor = input.mouse.GetAbsolutePosition();
-                    Status s = pick ? renderer->RenderPickMap(game.GetWorld(), image)
-                                    : (drawn ? Status::Ok() : renderer->Render(game.GetWorld(), frameOptions));
-                    if (s && !pick) {
-                        drawn = true;
-                        s = renderer->ReadPixels(image);
-                    }
-                    if (!s) {
-                        return Fail(ExitBadEnvironment, Place(running, *c) + ": " + s.Message());
-                    }
-                    const fs::path file = outDir / c->name;
-                    fs::create_directories(file.parent_path(), ec);
-                    if (Status w = WritePNG(file, image); !w) {
-                        return Fail(ExitIOFailure, Place(running, *c) + ": " + w.Message());
-                    }
-                    std::printf("wrote %s\n", file.string().c_str());
-                    ++(pick ? totals.pickmaps : totals.screenshots);
-                    break;
-                }
-                case ScriptCommandType::ExpectSelected:
-                case ScriptCommandType::ExpectHit:
-                case ScriptCommandType::ExpectDistance: {
-                    std::string why;
-                    if (CheckExpectation(*c, game, why)) {
-                        ++totals.expectPassed;
-                    } else {
-                        ++totals.expectFailed;
-                        std::fprintf(stderr, "%s: expectation failed: %s\n", Place(running, *c).c_str(), why.c_str());
-                    }
-                    break;
-                }
-                default:
-                    break;
-            }
-        }
-        Debug::UpdateRenderables(frame.dt);
-        totals.frames = runner.FramesRun();
+        return -1;
     }
 
-    if (Status s = log.Close(); !s) {
-        return Fail(ExitIOFailure, s.Message());
+    int DemoSession::Observe(const ScriptCommand& c, const InputState& input, bool& drawn) {
+        const Script& script = runner->GetScript();
+        switch (c.type) {
+            case ScriptCommandType::Screenshot:
+            case ScriptCommandType::Pickmap: {
+                const bool pick = c.type == ScriptCommandType::Pickmap;
+                Status s;
+                if (pick) {
+                    s = renderer->RenderPickMap(game.GetWorld(), image);
+                } else {
+                    RenderFrameOptions frameOptions;
+                    frameOptions.cursor = input.mouse.GetAbsolutePosition();
+                    s = drawn ? Status::Ok() : renderer->Render(game.GetWorld(), frameOptions);
+                    drawn = drawn || s.IsOk();
+                    if (s) {
+                        s = renderer->ReadPixels(image);
+                    }
+                }
+                if (!s) {
+                    return Fail(ExitBadEnvironment, Place(script, c) + ": " + s.Message());
+                }
+                const fs::path file = outDir / c.name;
+                std::error_code ec;
+                fs::create_directories(file.parent_path(), ec);
+                if (Status w = WritePNG(file, image); !w) {
+                    return Fail(ExitIOFailure, Place(script, c) + ": " + w.Message());
+                }
+                std::printf("wrote %s\n", file.string().c_str());
+                ++(pick ? totals.pickmaps : totals.screenshots);
+                return -1;
+            }
+            case ScriptCommandType::ExpectSelected:
+            case ScriptCommandType::ExpectHit:
+            case ScriptCommandType::ExpectDistance: {
+                std::string why;
+                if (CheckExpectation(c, game, why)) {
+                    ++totals.expectPassed;
+                } else {
+                    ++totals.expectFailed;
+                    std::fprintf(stderr, "%s: expectation failed: %s\n", Place(script, c).c_str(), why.c_str());
+                }
+                return -1;
+            }
+            default:
+                return -1;
+        }
     }
-    if (!options.dumpScene.empty()) {
-        const std::string text = SceneToJson(game.GetWorld(), Vector2(float(width), float(height))).dump(2) + "\n";
-        if (Status s = WriteFileAtomically(options.dumpScene, text.data(), text.size()); !s) {
+
+    int DemoSession::Finish() {
+        if (Status s = log.Close(); !s) {
             return Fail(ExitIOFailure, s.Message());
         }
-        std::printf("wrote %s\n", options.dumpScene.c_str());
+        if (!options.dumpScene.empty()) {
+            const Vector2 viewport(static_cast<float>(width), static_cast<float>(height));
+            const std::string text = SceneToJson(game.GetWorld(), viewport).dump(2) + "\n";
+            if (Status s = WriteFileAtomically(options.dumpScene, text.data(), text.size()); !s) {
+                return Fail(ExitIOFailure, s.Message());
+            }
+            std::printf("wrote %s\n", options.dumpScene.c_str());
+        }
+        std::printf("frames %lld, rays %zu, screenshots %d, pickmaps %d, expectations %d passed, %d failed\n",
+                    static_cast<long long>(totals.frames), totals.rays, totals.screenshots, totals.pickmaps,
+                    totals.expectPassed, totals.expectFailed);
+        return totals.expectFailed > 0 ? ExitExpectFailed : ExitSuccess;
     }
-    std::printf("frames %lld, rays %zu, screenshots %d, pickmaps %d, expectations %d passed, %d failed\n",
-                static_cast<long long>(totals.frames), totals.rays, totals.screenshots, totals.pickmaps,
-                totals.expectPassed, totals.expectFailed);
-    return totals.expectFailed > 0 ? ExitExpectFailed : ExitSuccess;
+}
+
+int NCL::CSC8503::RunDemo(const DemoOptions& options) {
+    DemoSession session(options);
+    if (const int code = session.Start(); code >= 0) {
+        return code;
+    }
+    return session.Play();
 }

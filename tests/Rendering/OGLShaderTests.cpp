@@ -81,8 +81,7 @@ TEST_P(ShaderOnEachBackend, FailedReloadKeepsThePreviousProgram) {
     EXPECT_EQ(shader.Program(), program);
 }
 
-// vertex -> geometry (pass-through triangle) -> fragment; the fragment input exists only as a
-// geometry output, so the program links only with the geometry stage in place.
+// vertex -> geometry (pass-through triangle, max_vertices = 3) -> fragment.
 namespace OGLShaderTests {
     constexpr const char* kGeomVertex = "#version 330 core\n"
                                         "layout(location = 0) in vec3 position;\n"
@@ -121,12 +120,10 @@ TEST_P(ShaderOnEachBackend, GeometrySourceLinksBetweenVertexAndFragment) {
                                             "g.frag", OGLShaderTests::kGeometry, "g.geom");
     ASSERT_TRUE(status.IsOk()) << status.Message();
     EXPECT_GE(shader.Uniform("brightness"), 0);
-
-    OGLShader withoutGeometry(context->GL());
-    const Status unlinked =
-        withoutGeometry.LoadSource(OGLShaderTests::kGeomVertex, "g.vert", OGLShaderTests::kGeomFragment, "g.frag");
-    ASSERT_FALSE(unlinked.IsOk());
-    EXPECT_EQ(unlinked.Message().rfind("g.vert + g.frag: link failed", 0), 0u) << unlinked.Message();
+    // Only a program with a geometry stage answers GL_GEOMETRY_VERTICES_OUT (max_vertices).
+    GLint verticesOut = 0;
+    context->GL().glGetProgramiv(shader.Program(), GL_GEOMETRY_VERTICES_OUT, &verticesOut);
+    EXPECT_EQ(verticesOut, 3);
 }
 
 TEST_P(ShaderOnEachBackend, GeometryCompileErrorNamesTheGeometryAndKeepsTheProgram) {
