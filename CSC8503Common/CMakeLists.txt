@@ -19,6 +19,9 @@ add_library(CSC8503Common STATIC
     Input/Keyboard.cpp
     Input/Mouse.cpp
     Input/KeyNames.cpp
+    TriangleMesh.cpp
+    OBJLoader.cpp
 )
 target_include_directories(CSC8503Common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(CSC8503Common PRIVATE ncl_warnings)
+find_package(tinyobjloader REQUIRED)  # OBJ meshes (Debian: libtinyobjloader-dev)
+target_link_libraries(CSC8503Common PRIVATE tinyobjloader::tinyobjloader ncl_warnings)

@@ -30,6 +30,7 @@ namespace NCL {
     class OBBVolume;
     class SphereVolume;
     class CapsuleVolume;
+    class MeshVolume;
     class CollisionVolume;
 }
 
@@ -84,7 +85,12 @@ namespace NCL::CSC8503 {
         bool RayCapsuleIntersection(const Ray& r, const Transform& worldTransform, const CapsuleVolume& volume,
                                     RayCollision& collision, bool hitFromInside = false);
 
-        // Dispatch on volume.type. Types without a ray test (Mesh, Compound, Invalid) never hit.
+        // The mesh's nearest triangle, with the ray moved into the object's frame as for an OBB
+        // (MeshVolume.h: a surface, so hitFromInside has no effect; back faces per the volume).
+        bool RayMeshIntersection(const Ray& r, const Transform& worldTransform, const MeshVolume& volume,
+                                 RayCollision& collision);
+
+        // Dispatch on volume.type. Types without a ray test (Compound, Invalid) never hit.
         bool RayIntersection(const Ray& r, const Transform& worldTransform, const CollisionVolume& volume,
                              RayCollision& collision, bool hitFromInside = false);
         // The tutorial's entry point: tests the object's volume at its transform (an object without

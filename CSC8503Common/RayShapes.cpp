@@ -3,6 +3,7 @@
 #include "CollisionDetection.h"
 #include "GameObject.h"
 #include "Maths/Matrix3.h"
+#include "MeshVolume.h"
 #include "OBBVolume.h"
 #include "RayHitRecord.h"
 #include "SphereVolume.h"
@@ -154,6 +155,21 @@ bool CollisionDetection::RayCapsuleIntersection(const Ray& r, const Transform& w
     return RayHitRecord::Record(collision, best, r.PointAt(best), local.toWorld * normal);
 }
 
+bool CollisionDetection::RayMeshIntersection(const Ray& r, const Transform& worldTransform,
+                                             const MeshVolume& volume, RayCollision& collision) {
+    if (!r.IsValid()) {
+        return false;
+    }
+    const LocalRay local(r, worldTransform);
+    RayCollision localHit;
+    localHit.rayDistance = collision.rayDistance;
+    if (!volume.GetMesh().RaycastLocal(Ray(local.origin, local.direction), localHit, volume.CullsBackFaces())) {
+        return false;
+    }
+    return RayHitRecord::Record(collision, localHit.rayDistance, r.PointAt(localHit.rayDistance),
+                                local.toWorld * localHit.normal);
+}
+
 bool CollisionDetection::RayIntersection(const Ray& r, const Transform& worldTransform, const CollisionVolume& volume,
                                          RayCollision& collision, bool hitFromInside) {
     switch (volume.type) {
@@ -168,6 +184,7 @@ bool CollisionDetection::RayIntersection(const Ray& r, const Transform& worldTra
             return RayCapsuleIntersection(r, worldTransform, static_cast<const CapsuleVolume&>(volume), collision,
                                           hitFromInside);
         case VolumeType::Mesh:
+            return RayMeshIntersection(r, worldTransform, static_cast<const MeshVolume&>(volume), collision);
         case VolumeType::Compound:
         case VolumeType::Invalid:
             return false;

@@ -19,7 +19,7 @@ packages=(
     build-essential cmake ninja-build pkg-config
     libgtest-dev libglm-dev
     libstb-dev zlib1g-dev libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
-    libcli11-dev nlohmann-json3-dev
+    libcli11-dev nlohmann-json3-dev libtinyobjloader-dev
 )
 missing=()
 for p in "${packages[@]}"; do

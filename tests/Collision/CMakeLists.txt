@@ -6,4 +6,5 @@ ncl_add_test_area(CollisionTests
     RaySphereTests.cpp
     RayPlaneTests.cpp
     RayTriangleTests.cpp
-    RayIntersectionTests.cpp)
+    RayIntersectionTests.cpp
+    RayMeshTests.cpp)

@@ -8,7 +8,7 @@
 namespace RayIntersectionTestsHelpers {
     using namespace ShapeTestUtils;
 
-    // A volume of a type without a ray test (Mesh, Compound, Invalid).
+    // A volume of a type without a ray test (Compound, Invalid).
     class OtherVolume : public CollisionVolume {
     public:
         explicit OtherVolume(VolumeType t) : CollisionVolume(t) {}
@@ -69,7 +69,7 @@ namespace RayIntersectionTestsHelpers {
 
     TEST(RayIntersectionDispatch, TypesWithoutRayTest_NeverHit) {
         const Ray ray({0, 0, 0}, {0, 0, -1});
-        for (const VolumeType type : {VolumeType::Mesh, VolumeType::Compound, VolumeType::Invalid}) {
+        for (const VolumeType type : {VolumeType::Compound, VolumeType::Invalid}) {
             SCOPED_TRACE(NCL::VolumeTypeName(type));
             const OtherVolume vol(type);
             RayCollision c = Sentinel();

@@ -1,0 +1,192 @@
+// Ray against triangle-mesh volumes, and OBJ loading.
+//   O ---->  [mesh: 12-triangle box | torus]     a mesh box must answer as the OBB of that size
+// A mesh is a surface: the nearest triangle is hit, there is no inside, back faces per setting.
+#include "ShapeTestUtils.h"
+
+#include "MeshVolume.h"
+#include "OBJLoader.h"
+
+#include <cstdio>
+#include <fstream>
+#include <random>
+
+namespace RayMeshTestsHelpers {
+    using namespace ShapeTestUtils;
+    using NCL::LoadOBJ;
+    using NCL::MeshVolume;
+    using NCL::TriangleMesh;
+
+    // The box [-h, h] as 12 counter-clockwise (outward-facing) triangles.
+    std::shared_ptr<const TriangleMesh> BoxMesh(const Vector3& h) {
+        std::vector<Vector3> v;
+        for (int i = 0; i < 8; ++i) {
+            v.emplace_back((i & 1) ? h.x : -h.x, (i & 2) ? h.y : -h.y, (i & 4) ? h.z : -h.z);
+        }
+        const std::vector<std::uint32_t> faces = {
+            0, 4, 6, 0, 6, 2,  // -X
+            1, 3, 7, 1, 7, 5,  // +X
+            0, 1, 5, 0, 5, 4,  // -Y
+            2, 6, 7, 2, 7, 3,  // +Y
+            0, 2, 3, 0, 3, 1,  // -Z
+            4, 5, 7, 4, 7, 6,  // +Z
+        };
+        auto mesh = std::make_shared<TriangleMesh>();
+        std::string error;
+        EXPECT_TRUE(TriangleMesh::Create(v, faces, *mesh, error)) << error;
+        return mesh;
+    }
+
+    std::string WriteTemp(const std::string& name, const std::string& text) {
+        const std::string path = ::testing::TempDir() + name;
+        std::ofstream(path) << text;
+        return path;
+    }
+
+    TEST(RayMesh, BoxMesh_AgreesWithOBBOfTheSameSize) {
+        // 3000 random rays at a rotated box: the mesh and the OBB report the same hit.
+        const Vector3 half(1.0f, 0.5f, 2.0f);
+        const MeshVolume mesh(BoxMesh(half));
+        const OBBVolume obb(half);
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+        const Transform t = MakeTransform({3, -2, 5}, Quaternion::EulerAnglesToQuaternion(20, 35, -10));
+        int hits = 0;
+        for (int i = 0; i < 3000; ++i) {
+            const Vector3 origin = Vector3(3, -2, 5) + Vector3(u(rng), u(rng), u(rng)) * 6.0f;
+            const Vector3 target = Vector3(3, -2, 5) + Vector3(u(rng), u(rng), u(rng)) * 1.5f;
+            const Ray ray(origin, target - origin);
+            RayCollision a, b;
+            const bool meshHit = CD::RayMeshIntersection(ray, t, mesh, a);
+            const bool obbHit = CD::RayOBBIntersection(ray, t, obb, b, true);
+            if (obbHit && b.rayDistance == 0.0f) {
+                continue;  // origin inside: the OBB is solid, the mesh only a surface
+            }
+            ASSERT_EQ(meshHit, obbHit) << "ray " << i << " from " << Str(origin) << " dir " << Str(ray.GetDirection()) << " mesh t " << a.rayDistance << " at " << Str(a.collidedAt);
+            if (meshHit) {
+                ++hits;
+                // Both are float computations of the same face; 1e-4 allows for their roundings.
+                EXPECT_NEAR(a.rayDistance, b.rayDistance, 1e-4f) << "ray " << i;
+                EXPECT_TRUE(Near(a.collidedAt, b.collidedAt, 1e-4f)) << "ray " << i;
+                EXPECT_TRUE(Near(a.normal, b.normal, 1e-4f)) << "ray " << i;
+            }
+        }
+        EXPECT_GT(hits, 1000);
+    }
+
+    TEST(RayMesh, StartsInside_HitsTheFarWallFacingTheRay) {
+        // O inside the box, looking +X: a surface has no inside, so the +X wall is hit at 1.
+        const MeshVolume mesh(BoxMesh({1, 1, 1}));
+        RayCollision c = Sentinel();
+        ASSERT_TRUE(CD::RayMeshIntersection(Ray({0, 0, 0}, {1, 0, 0}), MakeTransform({0, 0, 0}), mesh, c));
+        EXPECT_FLOAT_EQ(c.rayDistance, 1.0f);
+        EXPECT_TRUE(Near(c.normal, {-1, 0, 0}, 1e-6f));  // facing the ray, i.e. inward
+    }
+
+    TEST(RayMesh, CullBackFaces_MissesFromInsideButHitsFromOutside) {
+        // O inside: every wall is seen from behind and culled. O outside: the front face is hit.
+        const MeshVolume mesh(BoxMesh({1, 1, 1}), true);
+        RayCollision c = Sentinel();
+        EXPECT_FALSE(CD::RayMeshIntersection(Ray({0, 0, 0}, {1, 0, 0}), MakeTransform({0, 0, 0}), mesh, c));
+        EXPECT_TRUE(Untouched(c));
+        ASSERT_TRUE(CD::RayMeshIntersection(Ray({-5, 0, 0}, {1, 0, 0}), MakeTransform({0, 0, 0}), mesh, c));
+        EXPECT_FLOAT_EQ(c.rayDistance, 4.0f);
+        EXPECT_TRUE(Near(c.normal, {-1, 0, 0}, 1e-6f));
+    }
+
+    TEST(RayMesh, HitFromInsideSetting_HasNoEffect) {
+        // A surface has no inside: the flag changes nothing.
+        const MeshVolume mesh(BoxMesh({1, 1, 1}));
+        RayCollision a, b;
+        ASSERT_TRUE(CD::RayIntersection(Ray({0, 0, 0}, {0, 1, 0}), MakeTransform({0, 0, 0}), mesh, a, false));
+        ASSERT_TRUE(CD::RayIntersection(Ray({0, 0, 0}, {0, 1, 0}), MakeTransform({0, 0, 0}), mesh, b, true));
+        EXPECT_EQ(a.rayDistance, b.rayDistance);
+        EXPECT_FLOAT_EQ(a.rayDistance, 1.0f);
+    }
+
+    TEST(RayMesh, Miss_LeavesCollisionUntouched_AndRespectsRayDistance) {
+        // A box 10 ahead: missed sideways, and missed when only 5 is wanted; hit at exactly 9.
+        const MeshVolume mesh(BoxMesh({1, 1, 1}));
+        const Transform t = MakeTransform({0, 0, -10});
+        RayCollision c = Sentinel();
+        EXPECT_FALSE(CD::RayMeshIntersection(Ray({5, 0, 0}, {0, 0, -1}), t, mesh, c));
+        EXPECT_TRUE(Untouched(c));
+        c = Sentinel(5.0f);
+        EXPECT_FALSE(CD::RayMeshIntersection(Ray({0, 0, 0}, {0, 0, -1}), t, mesh, c));
+        EXPECT_TRUE(Untouched(c, 5.0f));
+        c = Sentinel(9.0f);
+        EXPECT_TRUE(CD::RayMeshIntersection(Ray({0, 0, 0}, {0, 0, -1}), t, mesh, c));
+        EXPECT_FLOAT_EQ(c.rayDistance, 9.0f);
+    }
+
+    TEST(RayMesh, InvalidRay_HitsNothing) {
+        const MeshVolume mesh(BoxMesh({1, 1, 1}));
+        RayCollision c = Sentinel();
+        EXPECT_FALSE(CD::RayMeshIntersection(Ray({0, 0, 5}, {0, 0, 0}), MakeTransform({0, 0, 0}), mesh, c));
+        EXPECT_FALSE(CD::RayMeshIntersection(Ray({0, 0, 5}, {kNaN, 0, -1}), MakeTransform({0, 0, 0}), mesh, c));
+        EXPECT_TRUE(Untouched(c));
+    }
+
+    TEST(RayMesh, ThroughAGameWorld_NodeIsTheObject) {
+        // The mesh object at an offset of 1e4, found by RaycastClosest.
+        GameWorld world;
+        auto o = std::make_unique<GameObject>("mesh");
+        o->GetTransform().SetPosition({1e4f, 0, -10});
+        o->SetBoundingVolume(std::make_unique<MeshVolume>(BoxMesh({1, 1, 1})));
+        GameObject* added = world.AddGameObject(std::move(o));
+        RayCollision c;
+        ASSERT_TRUE(world.RaycastClosest(Ray({1e4f, 0, 0}, {0, 0, -1}), c));
+        EXPECT_EQ(c.node, added);
+        EXPECT_NEAR(c.rayDistance, 9.0f, 2e-3f);  // a few ulps of 1e4
+    }
+
+    TEST(TriangleMeshCreate, RejectsBadInput_WithAReason) {
+        TriangleMesh m;
+        std::string error;
+        EXPECT_FALSE(TriangleMesh::Create({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1}, m, error));
+        EXPECT_NE(error.find("whole number of triangles"), std::string::npos) << error;
+        EXPECT_FALSE(TriangleMesh::Create({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 3}, m, error));
+        EXPECT_EQ(error, "index 2 of triangle 0 is 3, but there are 3 vertices");
+        EXPECT_FALSE(TriangleMesh::Create({{0, 0, 0}, {1, kNaN, 0}, {0, 1, 0}}, {0, 1, 2}, m, error));
+        EXPECT_EQ(error, "vertex 1 is not finite");
+        EXPECT_TRUE(TriangleMesh::Create({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 2}, m, error));
+        EXPECT_EQ(m.TriangleCount(), 1u);
+        EXPECT_TRUE(Near(m.BoundsMax(), {1, 1, 0}, 0.0f));
+    }
+
+    TEST(OBJLoader, QuadFile_IsTriangulated) {
+        // A unit quad in the XY plane written as one 4-sided face: two triangles.
+        const std::string path = WriteTemp("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+        std::shared_ptr<const TriangleMesh> mesh;
+        std::string error;
+        ASSERT_TRUE(LoadOBJ(path, mesh, error)) << error;
+        EXPECT_EQ(mesh->TriangleCount(), 2u);
+        RayCollision c;
+        EXPECT_TRUE(mesh->RaycastLocal(Ray({0.75f, 0.25f, 5}, {0, 0, -1}), c, false));
+        EXPECT_FLOAT_EQ(c.rayDistance, 5.0f);
+    }
+
+    TEST(OBJLoader, MissingFile_NamesThePathAndReason) {
+        std::shared_ptr<const TriangleMesh> mesh;
+        std::string error;
+        EXPECT_FALSE(LoadOBJ("/nonexistent/mesh.obj", mesh, error));
+        EXPECT_EQ(error, "/nonexistent/mesh.obj: cannot read: No such file or directory");
+        EXPECT_EQ(mesh, nullptr);
+    }
+
+    TEST(OBJLoader, FaceIndexOutOfRange_IsAnError) {
+        const std::string path = WriteTemp("bad-index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+        std::shared_ptr<const TriangleMesh> mesh;
+        std::string error;
+        EXPECT_FALSE(LoadOBJ(path, mesh, error));
+        EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << error;
+        EXPECT_EQ(mesh, nullptr);
+    }
+
+    TEST(OBJLoader, NoFaces_IsAnError) {
+        const std::string path = WriteTemp("no-faces.obj", "# nothing but a comment\nv 0 0 0\n");
+        std::shared_ptr<const TriangleMesh> mesh;
+        std::string error;
+        EXPECT_FALSE(LoadOBJ(path, mesh, error));
+        EXPECT_NE(error.find("whole number of triangles"), std::string::npos) << error;
+    }
+}
