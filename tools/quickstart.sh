@@ -20,6 +20,7 @@ packages=(
     libgtest-dev libglm-dev
     libstb-dev zlib1g-dev libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
     libcli11-dev nlohmann-json3-dev libtinyobjloader-dev
+    clang libclang-rt-14-dev   # .ci/run: the libFuzzer targets (preset "fuzz")
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -45,5 +46,7 @@ cmake --build --preset "$preset"
 if [ "$mode" = demo ]; then
     "build/$preset/CSC8503/csc8503-demo" Assets/Scripts/demo.txt --out out
 else
+    # The packages above include Mesa, so GL tests must run: a missing backend fails, not skips.
+    export NCL_TEST_REQUIRE_GL=${NCL_TEST_REQUIRE_GL-egl-surfaceless,osmesa}
     ctest --preset "$preset" --parallel "$(nproc)"
 fi

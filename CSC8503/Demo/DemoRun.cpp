@@ -77,6 +77,9 @@ namespace {
 
     int DemoSession::Start() {
         assets = options.assets.empty() ? fs::path(NCL_ASSET_DIR) : fs::path(options.assets);
+        if (std::error_code dirError; !fs::is_directory(assets, dirError)) {
+            return Fail(ExitBadEnvironment, assets.string() + ": asset folder not found");
+        }
         const std::string scriptPath =
             options.script.empty() ? (assets / "Scripts" / "demo.txt").string() : options.script;
 

@@ -3,6 +3,7 @@
 #include "AABBVolume.h"
 #include "CapsuleVolume.h"
 #include "Debug.h"
+#include "MeshVolume.h"
 #include "OBBVolume.h"
 #include "OverlayGeometry.h"
 #include "SphereVolume.h"
@@ -57,6 +58,20 @@ namespace {
                                           static_cast<const CapsuleVolume*>(v)->GetRadius());
                 extent = Vector3(hh, hh, hh);
                 break;
+            }
+            case VolumeType::Mesh: {
+                // The rotated local box, conservative: its half size along each world axis.
+                const TriangleMesh& mesh = static_cast<const MeshVolume*>(v)->GetMesh();
+                const Vector3 centre = (mesh.BoundsMin() + mesh.BoundsMax()) * 0.5f;
+                const Vector3 h = (mesh.BoundsMax() - mesh.BoundsMin()) * 0.5f;
+                for (int axis = 0; axis < 3; ++axis) {
+                    extent += Vector3::Abs(r.GetColumn(axis).ToVector3()) * h[axis];
+                }
+                Bounds b;
+                const Vector3 c = p + r.TransformDirection(centre);
+                b.Add(c - extent);
+                b.Add(c + extent);
+                return b;
             }
             default:
                 break;
@@ -173,6 +188,20 @@ const OGLMesh* GameTechRenderer::CapsuleMesh(float halfHeight, float radius) {
     return capsuleMeshes.emplace(key, std::move(mesh)).first->second.get();
 }
 
+const OGLMesh* GameTechRenderer::TriangleMeshDrawing(const std::shared_ptr<const TriangleMesh>& mesh) {
+    auto it = triangleMeshes.find(mesh);
+    if (it != triangleMeshes.end()) {
+        return it->second.get();
+    }
+    const std::vector<Vector3> positions(mesh->Vertices().begin(), mesh->Vertices().end());
+    const std::vector<std::uint32_t> indices(mesh->Indices().begin(), mesh->Indices().end());
+    auto drawing = std::make_unique<OGLMesh>(gl);
+    if (!drawing->Upload(MeshGeneration::FromTriangles(positions, indices))) {
+        return nullptr;
+    }
+    return triangleMeshes.emplace(mesh, std::move(drawing)).first->second.get();
+}
+
 std::vector<GameTechRenderer::DrawItem> GameTechRenderer::CollectDrawItems(const GameWorld& world) {
     std::vector<DrawItem> items;
     items.reserve(world.GetObjectCount());
@@ -206,8 +235,13 @@ std::vector<GameTechRenderer::DrawItem> GameTechRenderer::CollectDrawItems(const
                 }
                 break;
             }
+            case VolumeType::Mesh:
+                if (const OGLMesh* mesh = TriangleMeshDrawing(static_cast<const MeshVolume*>(v)->GetSharedMesh())) {
+                    items.push_back({&o, mesh, translation * rotation});
+                }
+                break;
             default:
-                break;  // no drawing for mesh or compound volumes yet
+                break;  // compound volumes are not drawn
         }
     }
     return items;

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "GameWorld.h"
+#include "TriangleMesh.h"
 #include "HeadlessContext.h"
 #include "Image.h"
 #include "OffscreenFramebuffer.h"
@@ -118,6 +119,8 @@ namespace NCL::CSC8503 {
         // Meshes and model matrices for every drawable object, in world order.
         std::vector<DrawItem> CollectDrawItems(const GameWorld& world);
         const Rendering::OGLMesh* CapsuleMesh(float halfHeight, float radius);
+        // The drawing of a MeshVolume's triangles, made on first use and kept while the mesh lives.
+        const Rendering::OGLMesh* TriangleMeshDrawing(const std::shared_ptr<const TriangleMesh>& mesh);
         void FitLight(const std::vector<DrawItem>& items);
         void DrawShadowMap(const std::vector<DrawItem>& items);
         void DrawScene(const std::vector<DrawItem>& items, const Matrix4& viewProj, const Vector3& cameraPos);
@@ -143,6 +146,8 @@ namespace NCL::CSC8503 {
         Rendering::OGLMesh cubeMesh;
         Rendering::OGLMesh sphereMesh;
         std::map<std::pair<float, float>, std::unique_ptr<Rendering::OGLMesh>> capsuleMeshes;
+        // Keyed by the shared mesh itself (holding it), so an address is never reused for another.
+        std::map<std::shared_ptr<const TriangleMesh>, std::unique_ptr<Rendering::OGLMesh>> triangleMeshes;
         Rendering::OGLTexture checkerboard;
 
         Rendering::OGLVertexStream lineStream;

@@ -1,14 +1,76 @@
 if(NOT TARGET GameTechRenderer)
     return()
 endif()
+# The game and demo tests need the demo library (TutorialGame, RunDemo, the script runner).
+set(game_demo_tests)
+if(TARGET CSC8503Demo)
+    set(game_demo_tests
+        TutorialGameTests.cpp
+        DemoRunTests.cpp
+        DemoGoldenTests.cpp
+    )
+endif()
 ncl_add_test_area(GameTests
     BackendConsistencyTests.cpp
     GoldenImageTests.cpp
     MeshGenerationTests.cpp
     PickMapTests.cpp
     ShaderErrorTests.cpp
+    ${game_demo_tests}
 )
 target_link_libraries(GameTests PRIVATE GameTechRenderer)
 target_compile_definitions(GameTests PRIVATE
     NCL_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
-    NCL_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+    NCL_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+    NCL_TEST_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/tests/Scripts")
+if(NOT TARGET CSC8503Demo)
+    return()
+endif()
+target_link_libraries(GameTests PRIVATE CSC8503Demo)
+
+# The scripts of tests/Scripts/ through the real executable: exit 0 means every `expect` held.
+set(demo_scripts ${CMAKE_CURRENT_SOURCE_DIR}/../Scripts)
+set(demo_out ${CMAKE_CURRENT_BINARY_DIR}/script-out)
+foreach(name layers sight camera-keys lock golden)
+    add_test(NAME DemoScript.${name}
+             COMMAND $<TARGET_FILE:csc8503-demo> ${demo_scripts}/${name}.txt --out ${demo_out}/${name} --size 640x360)
+    set_tests_properties(DemoScript.${name} PROPERTIES TIMEOUT 60)
+endforeach()
+
+# Exact exit codes (and what a run leaves behind) through RunDemoExpecting.cmake.
+function(ncl_add_demo_exit_test name)
+    cmake_parse_arguments(PARSE_ARGV 1 arg "" "CODE;STDERR;RAYS;OUT;NO_DIR" "ARGS;ENVIRONMENT")
+    list(JOIN arg_ARGS "|" joined)
+    set(defs -DDEMO=$<TARGET_FILE:csc8503-demo> "-DARGS=${joined}" -DEXPECT_CODE=${arg_CODE} -DSKIP_CODE=3)
+    if(DEFINED arg_STDERR)
+        list(APPEND defs "-DEXPECT_STDERR=${arg_STDERR}")
+    endif()
+    if(DEFINED arg_RAYS)
+        list(APPEND defs -DEXPECT_RAYS=${arg_RAYS} -DOUT=${arg_OUT})
+    endif()
+    if(DEFINED arg_NO_DIR)
+        list(APPEND defs -DEXPECT_NO_DIR=${arg_NO_DIR})
+    endif()
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/RunDemoExpecting.cmake)
+    set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "NCL_TEST_SKIPPED" TIMEOUT 60)
+    if(DEFINED arg_ENVIRONMENT)
+        set_tests_properties(${name} PROPERTIES ENVIRONMENT "${arg_ENVIRONMENT}")
+    endif()
+endfunction()
+
+# One click, one ray: events.jsonl of one-ray-per-click.txt has exactly its 2 clicks.
+ncl_add_demo_exit_test(DemoScript.one-ray-per-click CODE 0 RAYS 2 OUT ${demo_out}/one-ray-per-click
+    ARGS ${demo_scripts}/one-ray-per-click.txt --out ${demo_out}/one-ray-per-click --size 640x360)
+ncl_add_demo_exit_test(DemoExit.ExpectFailed_Is1 CODE 1
+    STDERR "expect-fails\\.txt:8:1: expectation failed: selected 'cube-0-4'"
+    ARGS ${demo_scripts}/errors/expect-fails.txt --out ${demo_out}/expect-fails --size 640x360)
+ncl_add_demo_exit_test(DemoExit.ScriptTypo_Is2_WritesNothing CODE 2 NO_DIR ${demo_out}/typo
+    STDERR "typo\\.txt:6:1: unknown command 'clik' \\(did you mean 'click'\\?\\)"
+    ARGS ${demo_scripts}/errors/typo.txt --out ${demo_out}/typo --size 640x360)
+ncl_add_demo_exit_test(DemoExit.UnknownGlName_Is2 CODE 2 NO_DIR ${demo_out}/gl-nope STDERR "nope"
+    ARGS ${demo_scripts}/layers.txt --out ${demo_out}/gl-nope --gl nope)
+ncl_add_demo_exit_test(DemoExit.NclGlNope_Is3 CODE 3 STDERR "NCL_GL='nope'" ENVIRONMENT NCL_GL=nope
+    ARGS ${demo_scripts}/layers.txt --out ${demo_out}/ncl-gl-nope)
+ncl_add_demo_exit_test(DemoExit.MissingAssets_Is3 CODE 3 STDERR "no-such-assets"
+    ARGS ${demo_scripts}/layers.txt --out ${demo_out}/missing-assets --assets ${demo_out}/no-such-assets)
+ncl_add_demo_exit_test(DemoExit.Help_Is0 CODE 0 ARGS --help)

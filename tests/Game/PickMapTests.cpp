@@ -9,7 +9,9 @@
 #include "CapsuleVolume.h"
 #include "CollisionDetection.h"
 #include "GameRenderTestSupport.h"
+#include "MeshVolume.h"
 #include "OBBVolume.h"
+#include "OBJLoader.h"
 #include "SphereVolume.h"
 
 using namespace NCL;
@@ -127,6 +129,40 @@ TEST(PickMap, CloseCamera_AgreesWithMouseRays) {
     const Status s = renderer->RenderPickMap(game.GetWorld(), pick);
     ASSERT_TRUE(s.IsOk()) << s.Message();
     PickMapTests::ExpectAgreement(PickMapTests::Compare(game.GetWorld(), pick, 4));
+}
+
+TEST(PickMap, MeshObjects_AgreeWithMouseRays) {
+    // Two tori (Assets/Meshes/torus.obj), one flat and one on edge, close to the camera: the
+    // drawn triangles and the ray-tested triangles are the same, holes included.
+    NCL_GAME_RENDERER_OR_SKIP(ctx, renderer);
+    std::shared_ptr<const TriangleMesh> torus;
+    std::string error;
+    ASSERT_TRUE(LoadOBJ(std::string(NCL_ASSET_DIR) + "Meshes/torus.obj", torus, error)) << error;
+    TutorialGame game;
+    GameWorld& world = game.GetWorld();
+    const Vector3 positions[] = {{-20, 12, 30}, {-14, 12, 26}};
+    const Quaternion orientations[] = {Quaternion::EulerAnglesToQuaternion(20, 10, 0),
+                                       Quaternion::EulerAnglesToQuaternion(80, 40, 0)};
+    std::vector<int> torusIDs;
+    for (int i = 0; i < 2; ++i) {
+        auto o = std::make_unique<GameObject>("torus-" + std::to_string(i));
+        o->SetBoundingVolume(std::make_unique<MeshVolume>(torus));
+        o->GetTransform().SetPosition(positions[i]).SetOrientation(orientations[i]);
+        torusIDs.push_back(world.AddGameObject(std::move(o))->GetWorldID());
+    }
+    world.GetMainCamera().SetPosition(Vector3(-26, 16, 40)).SetPitch(-15).SetYaw(330);
+    Image pick;
+    const Status s = renderer->RenderPickMap(world, pick);
+    ASSERT_TRUE(s.IsOk()) << s.Message();
+    int torusPixels = 0;
+    for (int y = 0; y < pick.height; y += 4) {
+        for (int x = 0; x < pick.width; x += 4) {
+            const int id = GameTechRenderer::PickIDAt(pick, x, y);
+            torusPixels += (id == torusIDs[0] || id == torusIDs[1]) ? 1 : 0;
+        }
+    }
+    EXPECT_GT(torusPixels, 300);  // the tori fill a good part of the view
+    PickMapTests::ExpectAgreement(PickMapTests::Compare(world, pick, 4));
 }
 
 TEST(PickMap, InactiveObject_NotDrawn) {

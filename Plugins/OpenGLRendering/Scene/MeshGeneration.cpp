@@ -138,3 +138,24 @@ MeshData MeshGeneration::Plane() {
     AddTriangle(m, 0, 2, 3);
     return m;
 }
+
+NCL::Rendering::MeshData NCL::Rendering::MeshGeneration::FromTriangles(const std::vector<Maths::Vector3>& positions,
+                                                                       const std::vector<std::uint32_t>& indices) {
+    MeshData m;
+    m.positions = positions;
+    m.indices = indices;
+    m.normals.assign(positions.size(), Maths::Vector3());
+    m.uvs.assign(positions.size(), Maths::Vector2());
+    for (size_t i = 0; i + 2 < indices.size(); i += 3) {
+        const Maths::Vector3& a = positions[indices[i]];
+        // The cross product's length is twice the triangle's area: an area-weighted sum.
+        const Maths::Vector3 n = Maths::Vector3::Cross(positions[indices[i + 1]] - a, positions[indices[i + 2]] - a);
+        for (size_t k = 0; k < 3; ++k) {
+            m.normals[indices[i + k]] += n;
+        }
+    }
+    for (Maths::Vector3& n : m.normals) {
+        n = n.LengthSquared() > 0.0f ? n.Normalised() : Maths::Vector3(0, 1, 0);
+    }
+    return m;
+}

@@ -38,5 +38,8 @@ namespace NCL::Rendering {
         MeshData Capsule(float halfHeight, float radius, int slices = DefaultSlices, int capStacks = DefaultStacks / 2);
         // The square y = 0, x and z from -1 to +1, facing +Y.
         MeshData Plane();
+        // An indexed triangle list as drawn: the same positions and triangles, smooth normals
+        // (each vertex the area-weighted sum of its triangles' normals), UVs all zero.
+        MeshData FromTriangles(const std::vector<Maths::Vector3>& positions, const std::vector<std::uint32_t>& indices);
     }
 }
