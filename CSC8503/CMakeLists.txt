@@ -7,6 +7,7 @@ add_library(CSC8503Game STATIC
     Game/TutorialGame.cpp
 )
 target_include_directories(CSC8503Game PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Game)
+target_compile_definitions(CSC8503Game PUBLIC NCL_ASSET_DIR="${PROJECT_SOURCE_DIR}/Assets/")
 target_link_libraries(CSC8503Game PUBLIC CSC8503Common PRIVATE ncl_warnings)
 
 # Until the demo exists: a small example that builds a world and prints what a few rays hit.

@@ -13,6 +13,8 @@ add_library(CSC8503Common STATIC
     RayPrimitives.cpp
     RayShapes.cpp
     CameraRays.cpp
+    BVH.cpp
+    WorldBVH.cpp
     GameWorld.cpp
     Debug.cpp
     CameraControl.cpp
@@ -25,3 +27,5 @@ add_library(CSC8503Common STATIC
 target_include_directories(CSC8503Common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(tinyobjloader REQUIRED)  # OBJ meshes (Debian: libtinyobjloader-dev)
 target_link_libraries(CSC8503Common PRIVATE tinyobjloader::tinyobjloader ncl_warnings)
+find_package(Threads REQUIRED)  # GameWorld::RaycastClosestBatch (std::jthread)
+target_link_libraries(CSC8503Common PUBLIC Threads::Threads)

@@ -1,7 +1,17 @@
 #include "GameObject.h"
 
+#include "WorldBVH.h"
+
 using namespace NCL::CSC8503;
 
-GameObject::GameObject(std::string objectName) : name(std::move(objectName)) {}
+GameObject::GameObject(std::string objectName) : name(std::move(objectName)) {
+    transform.SetListener(this);
+}
+
+void GameObject::NotifyBoundsChanged() {
+    if (accelOwner) {
+        accelOwner->MarkDirty(*this);
+    }
+}
 
 GameObject::~GameObject() = default;

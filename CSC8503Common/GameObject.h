@@ -4,13 +4,21 @@
 #include "Maths/Vector4.h"
 #include "Transform.h"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
 namespace NCL::CSC8503 {
+    class WorldBVH;
+
     // A thing in the world: a name, a Transform, an optional collision volume that it owns, a
     // colour for drawing, a layer for queries, an active flag and the ID its GameWorld gave it.
-    class GameObject {
+    //
+    // Changes that can move the object's world bounds (the Transform's setters and assignment,
+    // SetBoundingVolume) tell the world it is in, which refits its ray acceleration structure
+    // before the next query. The active flag and the layer are read at query time and need no
+    // notice.
+    class GameObject : private TransformListener {
     public:
         explicit GameObject(std::string name = "");
         virtual ~GameObject();
@@ -18,9 +26,15 @@ namespace NCL::CSC8503 {
         GameObject& operator=(const GameObject&) = delete;
 
         // Takes ownership; nullptr removes the volume (the object can then not be hit).
-        void SetBoundingVolume(std::unique_ptr<CollisionVolume> vol) { boundingVolume = std::move(vol); }
+        void SetBoundingVolume(std::unique_ptr<CollisionVolume> vol) {
+            boundingVolume = std::move(vol);
+            NotifyBoundsChanged();
+        }
         // Tutorial form: takes ownership of `vol` (allocated with new).
-        void SetBoundingVolume(CollisionVolume* vol) { boundingVolume.reset(vol); }
+        void SetBoundingVolume(CollisionVolume* vol) {
+            boundingVolume.reset(vol);
+            NotifyBoundsChanged();
+        }
         const CollisionVolume* GetBoundingVolume() const { return boundingVolume.get(); }
 
         Transform& GetTransform() { return transform; }
@@ -48,6 +62,9 @@ namespace NCL::CSC8503 {
         void SetWorldID(int id) { worldID = id; }
 
     protected:
+        // Tells the world's acceleration structure (if any) that the bounds may have changed.
+        void NotifyBoundsChanged();
+
         Transform transform;
         std::unique_ptr<CollisionVolume> boundingVolume;
         std::string name;
@@ -55,5 +72,15 @@ namespace NCL::CSC8503 {
         int worldID = -1;
         int layer = Layer::Default;
         bool isActive = true;
+
+    private:
+        friend class WorldBVH;
+        void OnTransformChanged() override { NotifyBoundsChanged(); }
+
+        // Bookkeeping of the WorldBVH that holds this object (WorldBVH.h); owner null when none.
+        WorldBVH* accelOwner = nullptr;
+        uint32_t accelIndex = 0;
+        uint8_t accelWhere = 0;
+        bool accelDirty = false;
     };
 }

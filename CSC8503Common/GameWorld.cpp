@@ -3,13 +3,19 @@
 #include "CollisionDetection.h"
 
 #include <algorithm>
+#include <atomic>
+#include <cassert>
+#include <thread>
 
 using namespace NCL;
 using namespace NCL::CSC8503;
 
-GameWorld::~GameWorld() = default;
+GameWorld::~GameWorld() {
+    Clear();
+}
 
 void GameWorld::Clear() {
+    accel.Clear(gameObjects);
     gameObjects.clear();
 }
 
@@ -19,6 +25,7 @@ GameObject* GameWorld::AddGameObject(std::unique_ptr<GameObject> o) {
     }
     o->SetWorldID(worldIDCounter++);
     gameObjects.push_back(std::move(o));
+    accel.Add(*gameObjects.back());
     return gameObjects.back().get();
 }
 
@@ -33,6 +40,7 @@ std::unique_ptr<GameObject> GameWorld::RemoveGameObject(GameObject* o) {
     if (!o || it == gameObjects.end()) {
         return nullptr;
     }
+    accel.Remove(**it);
     std::unique_ptr<GameObject> removed = std::move(*it);
     gameObjects.erase(it);
     removed->SetWorldID(-1);
@@ -61,34 +69,81 @@ bool GameWorld::Raycast(const Ray& r, RayCollision& closestCollision, bool close
     return closestObject ? RaycastClosest(r, closestCollision, settings) : RaycastAny(r, closestCollision, settings);
 }
 
+void GameWorld::EnsureAccelerationStructure() const {
+    // Double-checked: the flag is only raised by non-const calls, which must not overlap queries.
+    if (accel.NeedsUpdate()) {
+        std::lock_guard<std::mutex> lock(accelMutex);
+        if (accel.NeedsUpdate()) {
+            accel.Update(gameObjects);
+        }
+    }
+}
+
+WorldBVH::Stats GameWorld::GetAccelerationStats() const {
+    EnsureAccelerationStructure();
+    return accel.GetStats();
+}
+
 bool GameWorld::RaycastClosest(const Ray& r, RayCollision& closest, const RaycastSettings& settings) const {
-    std::vector<RayCollision> hits;
-    if (RaycastExhaustive(r, settings, RaycastMode::Closest, hits) == 0) {
+    if (!r.IsValid() || !(settings.maxDistance >= 0.0f)) {
         return false;
     }
-    closest = hits.front();
-    return true;
+    EnsureAccelerationStructure();
+    return accel.Closest(r, settings, closest);
 }
 
 bool GameWorld::RaycastAny(const Ray& r, RayCollision& hit, const RaycastSettings& settings) const {
-    std::vector<RayCollision> hits;
-    if (RaycastExhaustive(r, settings, RaycastMode::Any, hits) == 0) {
+    if (!r.IsValid() || !(settings.maxDistance >= 0.0f)) {
         return false;
     }
-    hit = hits.front();
-    return true;
+    EnsureAccelerationStructure();
+    return accel.Any(r, settings, hit);
 }
 
 size_t GameWorld::RaycastAll(const Ray& r, std::vector<RayCollision>& hits, const RaycastSettings& settings) const {
-    return RaycastExhaustive(r, settings, RaycastMode::All, hits);
+    hits.clear();
+    if (!r.IsValid() || !(settings.maxDistance >= 0.0f)) {
+        return 0;
+    }
+    EnsureAccelerationStructure();
+    accel.All(r, settings, hits);
+    return hits.size();
 }
 
-namespace {
-    bool PassesFilters(const GameObject& o, const RaycastSettings& settings) {
-        return o.IsActive() && o.GetBoundingVolume() != nullptr &&
-               (LayerBit(o.GetLayer()) & settings.layerMask) != 0 &&
-               std::find(settings.ignore.begin(), settings.ignore.end(), &o) == settings.ignore.end();
+void GameWorld::RaycastClosestBatch(std::span<const Ray> rays, std::span<RayCollision> out, std::span<uint8_t> hit,
+                                    const RaycastSettings& settings, int threads) const {
+    assert(out.size() >= rays.size() && hit.size() >= rays.size());
+    const size_t n = std::min({rays.size(), out.size(), hit.size()});
+    EnsureAccelerationStructure();
+    auto run = [&](size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+            hit[i] = RaycastClosest(rays[i], out[i], settings) ? 1 : 0;
+        }
+    };
+    constexpr size_t Chunk = 256;
+    size_t workers = threads > 0 ? static_cast<size_t>(threads) : std::max(1u, std::thread::hardware_concurrency());
+    workers = std::min(workers, (n + Chunk - 1) / Chunk);
+    if (n < 1024 || workers <= 1) {
+        run(0, n);
+        return;
     }
+    // Chunks handed out from one counter (dynamic scheduling); the calling thread works too.
+    std::atomic<size_t> next{0};
+    auto work = [&]() {
+        for (;;) {
+            const size_t begin = next.fetch_add(Chunk, std::memory_order_relaxed);
+            if (begin >= n) {
+                return;
+            }
+            run(begin, std::min(n, begin + Chunk));
+        }
+    };
+    std::vector<std::jthread> pool;
+    pool.reserve(workers - 1);
+    for (size_t w = 1; w < workers; ++w) {
+        pool.emplace_back(work);
+    }
+    work();
 }
 
 size_t GameWorld::RaycastExhaustive(const Ray& r, const RaycastSettings& settings, RaycastMode mode,
@@ -100,7 +155,7 @@ size_t GameWorld::RaycastExhaustive(const Ray& r, const RaycastSettings& setting
     RayCollision best;
     bool found = false;
     for (const auto& object : gameObjects) {
-        if (!PassesFilters(*object, settings)) {
+        if (!WorldBVH::PassesFilters(*object, settings)) {
             continue;
         }
         // Closest: seeding with the best so far lets each test reject farther hits itself; objects

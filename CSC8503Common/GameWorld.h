@@ -3,9 +3,12 @@
 #include "GameObject.h"
 #include "Ray.h"
 #include "RaycastSettings.h"
+#include "WorldBVH.h"
 
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <span>
 #include <vector>
 
@@ -39,7 +42,17 @@ namespace NCL::CSC8503 {
         Camera& GetMainCamera() { return mainCamera; }
         const Camera& GetMainCamera() const { return mainCamera; }
 
-        // ---- Ray queries. Every one skips invalid rays, inactive objects, objects without a
+        // ---- Ray queries. RaycastClosest, RaycastAny, RaycastAll, Raycast and the batch go through
+        // a bounding volume hierarchy over the objects' world bounds (WorldBVH.h) and give exactly
+        // the answers of RaycastExhaustive: same objects, bit-identical hits. Changes to objects
+        // (Transform setters, SetBoundingVolume, add, remove, clear) mark it dirty and the next
+        // query refits or rebuilds it first, so no answer is ever stale.
+        //
+        // Threads: queries are const and may run concurrently from several threads, as long as no
+        // thread changes the world meanwhile (the usual const contract); a query that finds the
+        // structure dirty updates it under a mutex, the others wait. Call
+        // UpdateAccelerationStructure() after a batch of changes to keep that cost out of the
+        // queries. Every one skips invalid rays, inactive objects, objects without a
         // volume, objects whose layer is not in the mask and objects on the ignore list. On a hit
         // RayCollision::node is the GameObject*. ----------------------------------------------
 
@@ -65,9 +78,26 @@ namespace NCL::CSC8503 {
         size_t RaycastExhaustive(const Ray& r, const RaycastSettings& settings, RaycastMode mode,
                                  std::vector<RayCollision>& hits) const;
 
+        // Every ray nearest hit, as RaycastClosest one at a time: out[i] and hit[i] answer rays[i]
+        // (hit[i] = 1 and out[i] written on a hit; hit[i] = 0 and out[i] untouched on a miss). The
+        // rays are shared over `threads` threads (0: std::thread::hardware_concurrency(); batches
+        // under 1024 rays run on the calling thread). out and hit must hold rays.size() entries
+        // (asserted; in release only the rays that fit are answered).
+        void RaycastClosestBatch(std::span<const Ray> rays, std::span<RayCollision> out, std::span<uint8_t> hit,
+                                 const RaycastSettings& settings = {}, int threads = 0) const;
+
+        // Brings the acceleration structure up to date now (every query otherwise does it first
+        // when needed).
+        void UpdateAccelerationStructure() { EnsureAccelerationStructure(); }
+        WorldBVH::Stats GetAccelerationStats() const;
+
     protected:
+        void EnsureAccelerationStructure() const;
+
         std::vector<std::unique_ptr<GameObject>> gameObjects;
         Camera mainCamera;
         int worldIDCounter = 0;
+        mutable WorldBVH accel;  // after gameObjects: destroyed first
+        mutable std::mutex accelMutex;
     };
 }

@@ -2,6 +2,22 @@
 
 using namespace NCL::CSC8503;
 
+Transform::Transform(const Transform& other)
+    : position(other.position), orientation(other.orientation), scale(other.scale), matrix(other.matrix) {}
+
+Transform& Transform::operator=(const Transform& other) {
+    if (this != &other) {
+        position = other.position;
+        orientation = other.orientation;
+        scale = other.scale;
+        matrix = other.matrix;
+        if (listener) {
+            listener->OnTransformChanged();
+        }
+    }
+    return *this;
+}
+
 Transform& Transform::SetPosition(const Vector3& worldPos) {
     position = worldPos;
     UpdateMatrix();
@@ -22,6 +38,9 @@ Transform& Transform::SetScale(const Vector3& worldScale) {
 
 void Transform::UpdateMatrix() {
     matrix = Matrix4::Translation(position) * Matrix4(orientation) * Matrix4::Scale(scale);
+    if (listener) {
+        listener->OnTransformChanged();
+    }
 }
 
 Vector3 Transform::GetRight() const { return orientation * Vector3(1, 0, 0); }

@@ -6,12 +6,33 @@
 namespace NCL::CSC8503 {
     using namespace NCL::Maths;
 
+    // Told after every change of a Transform's position, orientation or scale (a setter or an
+    // assignment). GameObject implements it to keep its world's acceleration structure current.
+    class TransformListener {
+    public:
+        virtual void OnTransformChanged() = 0;
+
+    protected:
+        TransformListener() = default;
+        TransformListener(const TransformListener&) = default;
+        TransformListener& operator=(const TransformListener&) = default;
+        ~TransformListener() = default;
+    };
+
     // Where an object is: position, orientation and scale, and the model matrix built from them,
     // Translation(position) * Rotation(orientation) * Scale(scale). There is no parent hierarchy,
     // so "world" and "local" values are the same; the World* names are kept for the tutorial.
     class Transform {
     public:
         Transform() = default;
+        // Copies position, orientation and scale, never the listener: a copy has none, and an
+        // assignment keeps the target's listener and tells it of the change.
+        Transform(const Transform& other);
+        Transform& operator=(const Transform& other);
+
+        // At most one listener, told after each change; nullptr for none. It must outlive the
+        // Transform or be reset first.
+        void SetListener(TransformListener* l) { listener = l; }
 
         Transform& SetPosition(const Vector3& worldPos);
         // The orientation is normalised here, so callers may pass any non-zero quaternion.
@@ -37,11 +58,12 @@ namespace NCL::CSC8503 {
         Vector3 GetForward() const;
 
     protected:
-        void UpdateMatrix();
+        void UpdateMatrix();  // rebuilds the matrix and tells the listener
 
         Vector3 position;
         Quaternion orientation;
         Vector3 scale{1.0f, 1.0f, 1.0f};
         Matrix4 matrix;
+        TransformListener* listener = nullptr;
     };
 }

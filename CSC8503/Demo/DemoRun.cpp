@@ -68,7 +68,7 @@ namespace {
         std::unique_ptr<HeadlessContext> context;
         std::unique_ptr<GameTechRenderer> renderer;
         EventLog log;
-        TutorialGame game;
+        std::unique_ptr<TutorialGame> game;
         RunTotals totals;
         Image image;
         int width = 0;
@@ -117,6 +117,10 @@ namespace {
         if (Status s = GameTechRenderer::Create(*context, renderOptions, renderer); !s) {
             return Fail(ExitBadEnvironment, s.Message());
         }
+        game = std::make_unique<TutorialGame>(1234, assets);
+        if (!game->MissingAssets().empty()) {
+            return Fail(ExitBadEnvironment, game->MissingAssets());
+        }
         if (Status s = log.Open(outDir / "events.jsonl"); !s) {
             return Fail(ExitIOFailure, s.Message());
         }
@@ -131,8 +135,8 @@ namespace {
             if (const int code = ApplyBefore(frame); code >= 0) {
                 return code;
             }
-            game.UpdateGame(frame.dt, input, Vector2(static_cast<float>(width), static_cast<float>(height)));
-            for (const RayEvent& e : game.TakeRayEvents()) {
+            game->UpdateGame(frame.dt, input, Vector2(static_cast<float>(width), static_cast<float>(height)));
+            for (const RayEvent& e : game->TakeRayEvents()) {
                 ++totals.rays;
                 if (Status s = log.Append(e); !s) {
                     return Fail(ExitIOFailure, s.Message());
@@ -159,7 +163,7 @@ namespace {
                     return Fail(ExitBadEnvironment, s.Message());
                 }
             } else if (c->type == ScriptCommandType::Camera) {
-                game.GetWorld().GetMainCamera().SetPosition(c->position).SetPitch(c->pitch).SetYaw(c->yaw);
+                game->GetWorld().GetMainCamera().SetPosition(c->position).SetPitch(c->pitch).SetYaw(c->yaw);
             }
         }
         return -1;
@@ -173,11 +177,11 @@ namespace {
                 const bool pick = c.type == ScriptCommandType::Pickmap;
                 Status s;
                 if (pick) {
-                    s = renderer->RenderPickMap(game.GetWorld(), image);
+                    s = renderer->RenderPickMap(game->GetWorld(), image);
                 } else {
                     RenderFrameOptions frameOptions;
                     frameOptions.cursor = input.mouse.GetAbsolutePosition();
-                    s = drawn ? Status::Ok() : renderer->Render(game.GetWorld(), frameOptions);
+                    s = drawn ? Status::Ok() : renderer->Render(game->GetWorld(), frameOptions);
                     drawn = drawn || s.IsOk();
                     if (s) {
                         s = renderer->ReadPixels(image);
@@ -200,7 +204,7 @@ namespace {
             case ScriptCommandType::ExpectHit:
             case ScriptCommandType::ExpectDistance: {
                 std::string why;
-                if (CheckExpectation(c, game, why)) {
+                if (CheckExpectation(c, *game, why)) {
                     ++totals.expectPassed;
                 } else {
                     ++totals.expectFailed;
@@ -219,7 +223,7 @@ namespace {
         }
         if (!options.dumpScene.empty()) {
             const Vector2 viewport(static_cast<float>(width), static_cast<float>(height));
-            const std::string text = SceneToJson(game.GetWorld(), viewport).dump(2) + "\n";
+            const std::string text = SceneToJson(game->GetWorld(), viewport).dump(2) + "\n";
             if (Status s = WriteFileAtomically(options.dumpScene, text.data(), text.size()); !s) {
                 return Fail(ExitIOFailure, s.Message());
             }

@@ -3,9 +3,12 @@
 #include "AABBVolume.h"
 #include "CapsuleVolume.h"
 #include "CollisionDetection.h"
+#include "MeshVolume.h"
+#include "OBJLoader.h"
 #include "OBBVolume.h"
 #include "SphereVolume.h"
 
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -17,6 +20,7 @@ namespace {
     constexpr Vector4 SphereColour{0.35f, 0.55f, 0.95f, 1.0f};
     constexpr Vector4 OBBColour{0.95f, 0.85f, 0.30f, 1.0f};
     constexpr Vector4 CapsuleColour{0.55f, 0.85f, 0.85f, 1.0f};
+    constexpr Vector4 MeshColour{0.80f, 0.45f, 0.80f, 1.0f};
     constexpr Vector4 FloorColour{1.0f, 1.0f, 1.0f, 1.0f};
     constexpr Vector4 MouseRayColour{1.0f, 1.0f, 0.0f, 1.0f};   // yellow
     constexpr Vector4 SightRayColour{1.0f, 0.0f, 1.0f, 1.0f};   // magenta
@@ -35,7 +39,11 @@ const std::vector<TutorialGame::MaskChoice>& TutorialGame::MaskChoices() {
     return choices;
 }
 
-TutorialGame::TutorialGame(unsigned worldSeed) : seed(worldSeed) {
+TutorialGame::TutorialGame(unsigned worldSeed, const std::filesystem::path& assetDir) : seed(worldSeed) {
+    std::string error;
+    if (!LoadOBJ((assetDir / "Meshes" / "torus.obj").string(), torusMesh, error)) {
+        missingAssets = error;
+    }
     InitCamera();
     InitWorld();
 }
@@ -96,6 +104,15 @@ void TutorialGame::InitMixedGridWorld(int numRows, int numCols, float rowSpacing
         }
     }
     AddFloorToWorld(Vector3(0, -2, 0));
+    if (torusMesh) {
+        // A triangle mesh beyond the grid, turned to face the tutorial's camera: a ray through
+        // its hole misses it, as no box or sphere volume could show.
+        const Vector3 position(-14, 8, 24);
+        const Vector3 towardsCamera = (Vector3(-60, 40, 60) - position).Normalised();
+        const Vector3 axis = Vector3::Cross(Vector3(0, 1, 0), towardsCamera);
+        const float degrees = RadiansToDegrees(std::acos(towardsCamera.y));
+        AddMeshToWorld("torus", position, Quaternion::AxisAngleToQuaternion(axis, degrees * 0.8f));
+    }
 }
 
 GameObject* TutorialGame::AddObject(std::unique_ptr<GameObject> o, const Vector4& colour) {
@@ -146,6 +163,15 @@ GameObject* TutorialGame::AddCapsuleToWorld(const std::string& name, const Vecto
     capsule->GetTransform().SetScale(Vector3(radius * 2.0f, halfHeight * 2.0f, radius * 2.0f)).SetPosition(position);
     capsule->SetLayer(GameLayer::Capsules);
     return AddObject(std::move(capsule), CapsuleColour);
+}
+
+GameObject* TutorialGame::AddMeshToWorld(const std::string& name, const Vector3& position,
+                                         const Quaternion& orientation) {
+    auto mesh = std::make_unique<GameObject>(name);
+    mesh->SetBoundingVolume(std::make_unique<MeshVolume>(torusMesh));
+    mesh->GetTransform().SetPosition(position).SetOrientation(orientation);
+    mesh->SetLayer(GameLayer::Meshes);
+    return AddObject(std::move(mesh), MeshColour);
 }
 
 void TutorialGame::UpdateGame(float dt, const InputState& input, const Vector2& screenSize) {

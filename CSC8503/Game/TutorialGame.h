@@ -10,10 +10,17 @@
 #include "GameWorld.h"
 #include "Input/InputState.h"
 #include "RayEvent.h"
+#include "TriangleMesh.h"
 
+#include <filesystem>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
+
+#ifndef NCL_ASSET_DIR
+#define NCL_ASSET_DIR "Assets/"
+#endif
 
 namespace NCL::CSC8503 {
     // The layers objects of the default world are put on (Further Work 1).
@@ -22,6 +29,7 @@ namespace NCL::CSC8503 {
         constexpr int Cubes = 9;
         constexpr int Spheres = 10;
         constexpr int Capsules = 11;
+        constexpr int Meshes = 12;
     }
 
     class TutorialGame {
@@ -36,8 +44,10 @@ namespace NCL::CSC8503 {
         static constexpr Vector4 SeenColour{1.0f, 0.0f, 1.0f, 1.0f};      // magenta
         static constexpr float RayLineSeconds = 3.0f;  // how long a cast ray stays drawn
 
-        // `seed` fixes the world's layout: the same seed gives the same world every run.
-        explicit TutorialGame(unsigned seed = 1234);
+        // `seed` fixes the world's layout: the same seed gives the same world every run. The
+        // world's triangle mesh (a torus) is read from `assetDir`/Meshes/torus.obj; when that
+        // fails the world is built without it and MissingAssets() says why.
+        explicit TutorialGame(unsigned seed = 1234, const std::filesystem::path& assetDir = NCL_ASSET_DIR);
 
         // One frame: camera (when not in select mode), keys, selection, sight ray, locked camera,
         // on-screen text. `screenSize` is the window in pixels. Debug lines and text for this
@@ -51,6 +61,8 @@ namespace NCL::CSC8503 {
         GameObject* GetLockedObject() const { return lockedObject; }
         bool InSelectionMode() const { return inSelectionMode; }
         const MaskChoice& GetMouseMask() const;
+        // Empty when every asset loaded; else the reason (path and error) for what is missing.
+        const std::string& MissingAssets() const { return missingAssets; }
         int GetFrame() const { return frame; }
 
         // Rays cast since the last call, oldest first; the list is emptied.
@@ -80,6 +92,7 @@ namespace NCL::CSC8503 {
                                   const Quaternion& orientation);
         GameObject* AddCapsuleToWorld(const std::string& name, const Vector3& position, float halfHeight,
                                       float radius);
+        GameObject* AddMeshToWorld(const std::string& name, const Vector3& position, const Quaternion& orientation);
         GameObject* AddObject(std::unique_ptr<GameObject> o, const Vector4& colour);
 
         void RecordRay(RayEvent::Source source, const Vector2& pixel, const Ray& ray, const RaycastSettings& settings,
@@ -90,6 +103,8 @@ namespace NCL::CSC8503 {
 
         GameWorld world;
         unsigned seed;
+        std::shared_ptr<const TriangleMesh> torusMesh;
+        std::string missingAssets;
         int frame = 0;
         bool inSelectionMode = false;
         size_t maskIndex = 0;

@@ -13,7 +13,6 @@ add_library(GameTechRenderer STATIC
     OverlayGeometry.cpp
 )
 target_include_directories(GameTechRenderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(GameTechRenderer PUBLIC NCL_ASSET_DIR="${PROJECT_SOURCE_DIR}/Assets/")
 target_link_libraries(GameTechRenderer PUBLIC OGLScene OpenGLRendering CSC8503Game CSC8503Common PRIVATE ncl_warnings)
 
 add_executable(render-scene ${CMAKE_CURRENT_SOURCE_DIR}/../RenderTool.cpp)

@@ -153,21 +153,22 @@ TEST_F(TutorialGameTest, SameSeed_SameWorld_OtherSeed_OtherWorld) {
 }
 
 TEST_F(TutorialGameTest, EveryObjectHasAUniqueName) {
-    // 10x10 grid + floor: 101 names, no two alike, none empty.
+    // 10x10 grid + floor + torus: 102 names, no two alike, none empty.
     TutorialGame game;
     std::set<std::string> names;
     for (const auto& o : game.GetWorld().GetObjects()) {
         EXPECT_FALSE(o->GetName().empty());
         EXPECT_TRUE(names.insert(o->GetName()).second) << "duplicate name " << o->GetName();
     }
-    EXPECT_EQ(names.size(), 101u);
+    EXPECT_EQ(names.size(), 102u);
 }
 
 TEST_F(TutorialGameTest, EveryVolumeTypeIsPresent_EachOnItsLayer) {
-    // AABB cubes and OBBs on Cubes, spheres on Spheres, capsules on Capsules, the floor (an AABB)
-    // on Floor; every object has a volume.
+    // AABB cubes and OBBs on Cubes, spheres on Spheres, capsules on Capsules, the torus (a mesh)
+    // on Meshes, the floor (an AABB) on Floor; every object has a volume.
     TutorialGame game;
-    int aabb = 0, obb = 0, sphere = 0, capsule = 0, floors = 0;
+    ASSERT_EQ(game.MissingAssets(), "");
+    int aabb = 0, obb = 0, sphere = 0, capsule = 0, mesh = 0, floors = 0;
     for (const auto& o : game.GetWorld().GetObjects()) {
         ASSERT_NE(o->GetBoundingVolume(), nullptr) << o->GetName();
         const VolumeType type = o->GetBoundingVolume()->type;
@@ -182,6 +183,7 @@ TEST_F(TutorialGameTest, EveryVolumeTypeIsPresent_EachOnItsLayer) {
             case VolumeType::OBB: ++obb; EXPECT_EQ(o->GetLayer(), GameLayer::Cubes) << o->GetName(); break;
             case VolumeType::Sphere: ++sphere; EXPECT_EQ(o->GetLayer(), GameLayer::Spheres) << o->GetName(); break;
             case VolumeType::Capsule: ++capsule; EXPECT_EQ(o->GetLayer(), GameLayer::Capsules) << o->GetName(); break;
+            case VolumeType::Mesh: ++mesh; EXPECT_EQ(o->GetLayer(), GameLayer::Meshes) << o->GetName(); break;
             default: ADD_FAILURE() << o->GetName() << " has an unexpected volume type";
         }
     }
@@ -189,7 +191,15 @@ TEST_F(TutorialGameTest, EveryVolumeTypeIsPresent_EachOnItsLayer) {
     EXPECT_GT(obb, 0);
     EXPECT_GT(sphere, 0);
     EXPECT_GT(capsule, 0);
+    EXPECT_EQ(mesh, 1);
     EXPECT_EQ(floors, 1);
+}
+
+TEST_F(TutorialGameTest, MissingMeshFile_WorldWithoutTorus_AndTheReason) {
+    // An asset folder without Meshes/torus.obj: the grid and floor are built, the torus is not.
+    TutorialGame game(1234, "/nonexistent-assets");
+    EXPECT_EQ(game.MissingAssets(), "/nonexistent-assets/Meshes/torus.obj: cannot read: No such file or directory");
+    EXPECT_EQ(game.GetWorld().GetObjectCount(), 101u);
 }
 
 TEST_F(TutorialGameTest, InitCamera_TheTutorialsDefaults) {

@@ -6,4 +6,6 @@ ncl_add_test_area(WorldTests
     TransformTests.cpp
     TutorialRaycastTests.cpp
     WorldRaycastPropertyTests.cpp
+    WorldBVHTests.cpp
+    WorldBVHUpdateTests.cpp
 )

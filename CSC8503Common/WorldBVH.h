@@ -1,0 +1,116 @@
+#pragma once
+// The ray acceleration structure behind GameWorld's queries: a BVH4 (BVH.h) over the world-space
+// bounds of the objects, kept current as they change.
+//
+// Where an object lives:
+//  - Main: a slot of the main tree (built over every object at the last full rebuild);
+//  - Delta: a slot of a small second tree over the objects added (or changed out of Parked or
+//    Always) since then, rebuilt whenever its set changes;
+//  - Always: objects whose bounds cannot be boxed (non-finite or negative sizes or transform, or a
+//    volume type without a bound here): tested by every ray, as the exhaustive loop would;
+//  - Parked: objects without a volume, which no ray can hit (the next change moves them to Delta).
+// Changes arrive through MarkDirty (GameObject's notifications), Add, Remove and Clear; Update()
+// then refits the dirty main slots, rebuilds the delta tree, and rebuilds everything when the
+// main tree has degraded (SAH cost past 1.6x its build's) or too much lives outside it (delta past
+// max(64, n/16) objects, removed slots past n/4).
+//
+// Exactness: every primitive test is CollisionDetection::RayIntersection on the live object, with
+// the same filters and seeds as GameWorld::RaycastExhaustive, so hits are bit-identical to it.
+// The boxes only prune, and are grown so that they never prune a hit the shape test would report
+// (see WorldBounds in WorldBVH.cpp and the ray margin in BVHRay).
+//
+// Threads: the query functions are const and touch nothing shared; Update() is not, and must not
+// run while another thread queries (GameWorld serialises its lazy updates with a mutex).
+#include "BVH.h"
+#include "Ray.h"
+#include "RaycastSettings.h"
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace NCL::CSC8503 {
+    class GameObject;
+
+    class WorldBVH {
+    public:
+        struct Stats {
+            size_t mainObjects = 0;
+            size_t deltaObjects = 0;
+            size_t alwaysObjects = 0;
+            size_t nodes = 0;
+            size_t bytes = 0;  // tree memory (both trees, slot tables)
+            float sahCost = 0.0f;
+            float builtSahCost = 0.0f;
+            uint64_t fullBuilds = 0;
+            uint64_t refits = 0;
+        };
+
+        WorldBVH() = default;
+        ~WorldBVH();
+        WorldBVH(const WorldBVH&) = delete;
+        WorldBVH& operator=(const WorldBVH&) = delete;
+
+        // Registers an object just added to the world (it goes to the delta set).
+        void Add(GameObject& o);
+        // Unregisters it; the object may then be deleted.
+        void Remove(GameObject& o);
+        // Unregisters every object of `objects` (the world's, about to be deleted) and empties.
+        void Clear(std::span<const std::unique_ptr<GameObject>> objects);
+        // The object's bounds may have changed.
+        void MarkDirty(GameObject& o);
+
+        bool NeedsUpdate() const { return needsUpdate.load(std::memory_order_acquire); }
+        // Brings the trees up to date. `objects` is every object of the world in world-ID order
+        // (the order full rebuilds take them in).
+        void Update(std::span<const std::unique_ptr<GameObject>> objects);
+
+        // The queries, on an up-to-date structure; contracts as GameWorld's. The ray is valid and
+        // settings.maxDistance >= 0 (GameWorld checks).
+        bool Closest(const Ray& r, const RaycastSettings& settings, RayCollision& closest) const;
+        bool Any(const Ray& r, const RaycastSettings& settings, RayCollision& hit) const;
+        // Appends every hit, then sorts the list by (distance, world ID).
+        void All(const Ray& r, const RaycastSettings& settings, std::vector<RayCollision>& hits) const;
+
+        Stats GetStats() const;
+
+        // The filters of every world query (GameWorld.h): active, has a volume, layer in the mask,
+        // not on the ignore list.
+        static bool PassesFilters(const GameObject& o, const RaycastSettings& settings);
+
+    private:
+        enum Where : uint8_t { None = 0, Main = 1, Delta = 2, Always = 3, Parked = 4 };
+
+        void FullRebuild(std::span<const std::unique_ptr<GameObject>> objects);
+        void RebuildDelta();
+        void Detach(GameObject& o);  // takes the object out of wherever it lives
+        void Place(GameObject& o, Where w, uint32_t index);
+        void PushDelta(GameObject& o);
+        void PushAlways(GameObject& o);
+
+        template <class Visit>
+        bool Visit(const Ray& r, float& tmax, Visit&& visit) const;
+
+        BVH4 mainTree;
+        std::vector<GameObject*> mainSlots;  // slot -> object; nullptr for padding or removed
+        BVH4 deltaTree;
+        std::vector<GameObject*> deltaSlots;  // slot -> object (after the last delta build) then new ones
+        std::vector<GameObject*> always;
+        std::vector<uint32_t> dirtyMain;      // main slots whose object changed
+
+        size_t mainLive = 0;
+        size_t mainRemoved = 0;
+        size_t deltaLive = 0;
+        size_t refitsSinceCheck = 0;
+        bool deltaChanged = false;
+        uint64_t fullBuilds = 0;
+        uint64_t refitCount = 0;
+        std::atomic<bool> needsUpdate{false};
+
+        std::vector<BVHBox> scratchBoxes;
+        std::vector<GameObject*> scratchObjects;
+        std::vector<uint32_t> scratchOrder;
+    };
+}
