@@ -1,4 +1,5 @@
 #pragma once
+#include "BVH.h"
 #include "Maths/Vector3.h"
 #include "Ray.h"
 
@@ -29,12 +30,17 @@ namespace NCL {
         // The closest triangle hit of a ray given in THIS MESH'S local space, by the contract of
         // CollisionDetection.h (0 <= t <= collision.rayDistance; untouched on a miss; the normal
         // faces the ray). A mesh is a surface, not a solid: there is no inside. With
-        // cullBackFaces, triangles seen from behind are not hit.
+        // cullBackFaces, triangles seen from behind are not hit. Goes through the mesh's own BVH
+        // (built by Create); RaycastLocalExhaustive tests every triangle, as the reference.
         bool RaycastLocal(const Ray& localRay, RayCollision& collision, bool cullBackFaces) const;
+        bool RaycastLocalExhaustive(const Ray& localRay, RayCollision& collision, bool cullBackFaces) const;
 
     private:
         std::vector<Maths::Vector3> vertices;
         std::vector<std::uint32_t> indices;
+        CSC8503::BVH4 tree;                      // over the triangles' boxes
+        std::vector<std::uint32_t> slotTriangle;  // triangle of each tree slot, or NoPrimitive
+        float boxGrowth = 0.0f;                   // how much each box was grown (and each ray's margin)
         Maths::Vector3 boundsMin;
         Maths::Vector3 boundsMax;
     };

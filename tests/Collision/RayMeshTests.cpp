@@ -139,6 +139,42 @@ namespace RayMeshTestsHelpers {
         EXPECT_NEAR(c.rayDistance, 9.0f, 2e-3f);  // a few ulps of 1e4
     }
 
+    TEST(RayMesh, MeshBVH_EqualsEveryTriangleTested) {
+        // A soup of 2000 random triangles in a 20-unit cube, 10000 random rays (from outside and
+
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<float> u(-10.0f, 10.0f);
+        std::uniform_real_distribution<float> small(-1.5f, 1.5f);
+        std::vector<Vector3> v;
+        std::vector<std::uint32_t> idx;
+        for (std::uint32_t t = 0; t < 2000; ++t) {
+            const Vector3 centre(u(rng), u(rng), u(rng));
+            for (int k = 0; k < 3; ++k) {
+                v.push_back(centre + Vector3(small(rng), small(rng), small(rng)));
+                idx.push_back(3 * t + static_cast<std::uint32_t>(k));
+            }
+        }
+        TriangleMesh mesh;
+        std::string error;
+        ASSERT_TRUE(TriangleMesh::Create(v, idx, mesh, error)) << error;
+        int hits = 0;
+        for (int i = 0; i < 10000; ++i) {
+            const Vector3 origin = Vector3(u(rng), u(rng), u(rng)) * (i % 2 ? 1.0f : 3.0f);
+            const Ray ray(origin, Vector3(u(rng), u(rng), u(rng)));
+            const bool cull = i % 3 == 0;
+            RayCollision fast = Sentinel(i % 5 == 0 ? 8.0f : kFloatMax);
+            RayCollision slow = fast;
+            const bool a = mesh.RaycastLocal(ray, fast, cull);
+            const bool b = mesh.RaycastLocalExhaustive(ray, slow, cull);
+            ASSERT_EQ(a, b) << "ray " << i;
+            if (a) {
+                ++hits;
+                ASSERT_EQ(fast.rayDistance, slow.rayDistance) << "ray " << i;
+            }
+        }
+        EXPECT_GT(hits, 2500);
+    }
+
     TEST(TriangleMeshCreate, RejectsBadInput_WithAReason) {
         TriangleMesh m;
         std::string error;
