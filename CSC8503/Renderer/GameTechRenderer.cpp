@@ -96,7 +96,8 @@ namespace {
 }
 
 GameTechRenderer::GameTechRenderer(HeadlessContext& context, const GameTechRendererOptions& options)
-    : context(context), gl(context.GL()), options(options), frameBuffer(gl), pickBuffer(gl), sceneShader(gl),
+    : OGLRenderer(context, options.width, options.height, options.samples), options(options), pickBuffer(gl),
+      sceneShader(gl),
       shadowShader(gl), pickShader(gl), lineShader(gl), overlayShader(gl), cubeMesh(gl), sphereMesh(gl),
       checkerboard(gl), lineStream(gl), overlayStream(gl) {}
 
@@ -151,28 +152,12 @@ Status GameTechRenderer::Init() {
         return Status::Error("shadow map framebuffer incomplete (status 0x" + std::to_string(complete) + ")");
     }
     options.shadowMapSize = size;
-    if (Status s = Resize(options.width, options.height); !s) return s;
+    if (Status s = InitFrame(); !s) return s;
     return CheckGL("renderer set-up");
 }
 
-Status GameTechRenderer::Resize(int width, int height) {
-    if (Status s = frameBuffer.Create(width, height, options.samples); !s) return s;
-    if (Status s = pickBuffer.Create(width, height, 1); !s) return s;
-    options.width = width;
-    options.height = height;
-    return Status::Ok();
-}
-
-Status GameTechRenderer::CheckGL(const char* what) const {
-    const GLenum error = gl.glGetError();
-    if (error == GL_NO_ERROR) {
-        return Status::Ok();
-    }
-    while (gl.glGetError() != GL_NO_ERROR) {
-    }
-    char hex[16];
-    std::snprintf(hex, sizeof hex, "0x%04X", error);
-    return Status::Error(std::string(what) + ": GL error " + hex);
+Status GameTechRenderer::OnResize(int width, int height) {
+    return pickBuffer.Create(width, height, 1);
 }
 
 const OGLMesh* GameTechRenderer::CapsuleMesh(float halfHeight, float radius) {
@@ -374,9 +359,9 @@ void GameTechRenderer::DrawDebugLines(const Matrix4& viewProj) {
     gl.glDisable(GL_CULL_FACE);
     lineShader.Bind();
     SetMatrix(gl, lineShader.Uniform("viewProjMatrix"), viewProj);
-    const float viewport[2] = {static_cast<float>(options.width), static_cast<float>(options.height)};
+    const float viewport[2] = {static_cast<float>(Width()), static_cast<float>(Height())};
     gl.glUniform2fv(lineShader.Uniform("viewportSize"), 1, viewport);
-    gl.glUniform1f(lineShader.Uniform("lineWidth"), LineWidth(options.height));
+    gl.glUniform1f(lineShader.Uniform("lineWidth"), LineWidth(Height()));
     gl.glUniform1f(lineShader.Uniform("depthBias"), 0.0002f);
     lineStream.Draw(GL_LINES, lineVertices);
     gl.glDepthMask(GL_TRUE);
@@ -385,14 +370,14 @@ void GameTechRenderer::DrawDebugLines(const Matrix4& viewProj) {
 void GameTechRenderer::DrawOverlay(const RenderFrameOptions& frame) {
     overlayVertices.clear();
     if (frame.debugText) {
-        const float scale = Overlay::TextScale(options.height);
+        const float scale = Overlay::TextScale(Height());
         for (const Debug::DebugStringEntry& e : Debug::GetDebugStrings()) {
-            Overlay::AppendText(overlayVertices, e.text, Overlay::ScreenToPixels(e.position, options.width, options.height),
+            Overlay::AppendText(overlayVertices, e.text, Overlay::ScreenToPixels(e.position, Width(), Height()),
                                 scale, e.colour);
         }
     }
     if (frame.cursor) {
-        Overlay::AppendCursor(overlayVertices, *frame.cursor, std::max(1.0f, static_cast<float>(options.height) / 720.0f * 1.5f));
+        Overlay::AppendCursor(overlayVertices, *frame.cursor, std::max(1.0f, static_cast<float>(Height()) / 720.0f * 1.5f));
     }
     if (overlayVertices.empty()) {
         return;
@@ -403,7 +388,7 @@ void GameTechRenderer::DrawOverlay(const RenderFrameOptions& frame) {
     gl.glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     overlayShader.Bind();
     SetMatrix(gl, overlayShader.Uniform("projMatrix"),
-              Matrix4::Orthographic(0.0f, static_cast<float>(options.width), static_cast<float>(options.height), 0.0f,
+              Matrix4::Orthographic(0.0f, static_cast<float>(Width()), static_cast<float>(Height()), 0.0f,
                                     -1.0f, 1.0f));
     overlayStream.Draw(GL_TRIANGLES, overlayVertices);
     gl.glDisable(GL_BLEND);
@@ -412,7 +397,7 @@ void GameTechRenderer::DrawOverlay(const RenderFrameOptions& frame) {
 Status GameTechRenderer::Render(const GameWorld& world, const RenderFrameOptions& frame) {
     const std::vector<DrawItem> items = CollectDrawItems(world);
     const Camera& camera = world.GetMainCamera();
-    const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
+    const float aspect = static_cast<float>(Width()) / static_cast<float>(Height());
     const Matrix4 viewProj = camera.BuildProjectionMatrix(aspect) * camera.BuildViewMatrix();
 
     gl.glDisable(GL_DITHER);
@@ -420,12 +405,8 @@ Status GameTechRenderer::Render(const GameWorld& world, const RenderFrameOptions
     FitLight(items);
     DrawShadowMap(items);
 
-    frameBuffer.Bind();
     const Vector4& sky = options.skyColour;
-    gl.glClearColor(sky.x, sky.y, sky.z, 1.0f);
-    gl.glClearDepth(1.0);
-    gl.glDepthMask(GL_TRUE);
-    gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    BeginFrame(sky.x, sky.y, sky.z, 1.0f);
     DrawScene(items, viewProj, camera.GetPosition());
     if (frame.debugLines) {
         DrawDebugLines(viewProj);
@@ -433,13 +414,6 @@ Status GameTechRenderer::Render(const GameWorld& world, const RenderFrameOptions
     DrawOverlay(frame);
     gl.glUseProgram(0);
     return CheckGL("GameTechRenderer::Render");
-}
-
-Status GameTechRenderer::ReadPixels(Image& out) {
-    if (Status s = frameBuffer.Read(out); !s) {
-        return s;
-    }
-    return CheckGL("GameTechRenderer::ReadPixels");
 }
 
 std::array<std::uint8_t, 3> GameTechRenderer::EncodePickID(int worldID) {
@@ -463,7 +437,7 @@ int GameTechRenderer::PickIDAt(const Image& pickMap, int x, int y) {
 Status GameTechRenderer::RenderPickMap(const GameWorld& world, Image& out) {
     const std::vector<DrawItem> items = CollectDrawItems(world);
     const Camera& camera = world.GetMainCamera();
-    const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
+    const float aspect = static_cast<float>(Width()) / static_cast<float>(Height());
     const Matrix4 viewProj = camera.BuildProjectionMatrix(aspect) * camera.BuildViewMatrix();
 
     gl.glDisable(GL_DITHER);

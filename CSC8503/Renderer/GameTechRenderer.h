@@ -37,6 +37,7 @@
 #include "TriangleMesh.h"
 #include "HeadlessContext.h"
 #include "Image.h"
+#include "OGLRenderer.h"
 #include "OffscreenFramebuffer.h"
 #include "OGLMesh.h"
 #include "OGLShader.h"
@@ -72,26 +73,21 @@ namespace NCL::CSC8503 {
         std::optional<Maths::Vector2> cursor;  // mouse pixel (top-left origin) to mark
     };
 
-    class GameTechRenderer {
+    class GameTechRenderer : public Rendering::OGLRenderer {
     public:
         // Loads shaders and the checkerboard from options.assetDir and creates the framebuffers.
         // Fails, naming the file or the GL object, without leaving a half-built renderer.
         static Rendering::Status Create(Rendering::HeadlessContext& context, const GameTechRendererOptions& options,
                                         std::unique_ptr<GameTechRenderer>& out);
-        ~GameTechRenderer();
-        GameTechRenderer(const GameTechRenderer&) = delete;
-        GameTechRenderer& operator=(const GameTechRenderer&) = delete;
+        ~GameTechRenderer() override;
 
-        // Recreates the framebuffers at a new size.
-        Rendering::Status Resize(int width, int height);
-        int Width() const { return options.width; }
-        int Height() const { return options.height; }
+        // Resize (OGLRenderer) also recreates the pick map's framebuffer; Width() and Height()
+        // are the frame's.
 
         // Draws `world` through its main camera, then Debug lines, text and the cursor as asked.
         // Fails with the GL error when the driver reports one.
         Rendering::Status Render(const GameWorld& world, const RenderFrameOptions& frame = {});
-        // The last Render's picture (resolved), row 0 at the top.
-        Rendering::Status ReadPixels(Rendering::Image& out);
+        // ReadPixels (OGLRenderer) gives the last Render's picture, resolved, row 0 at the top.
 
         // The same view with every object in a flat colour encoding worldID + 1 (EncodePickID),
         // 0 for the background: no lighting, MSAA, debug, text or cursor. Leaves the picture of
@@ -126,13 +122,10 @@ namespace NCL::CSC8503 {
         void DrawScene(const std::vector<DrawItem>& items, const Matrix4& viewProj, const Vector3& cameraPos);
         void DrawDebugLines(const Matrix4& viewProj);
         void DrawOverlay(const RenderFrameOptions& frame);
-        Rendering::Status CheckGL(const char* what) const;
+        Rendering::Status OnResize(int width, int height) override;
 
-        Rendering::HeadlessContext& context;
-        const Rendering::GLFunctions& gl;
-        GameTechRendererOptions options;
+        GameTechRendererOptions options;  // width and height as created; Width()/Height() track resizes
 
-        Rendering::OffscreenFramebuffer frameBuffer;
         Rendering::OffscreenFramebuffer pickBuffer;
         GLuint shadowFBO = 0;
         GLuint shadowTexture = 0;

@@ -26,6 +26,7 @@ add_library(OpenGLRendering STATIC
     Image.cpp
     ImageReader.cpp
     OffscreenFramebuffer.cpp
+    OGLRenderer.cpp
     OGLShader.cpp
     OSMesaHeadlessContext.cpp
     SharedLibrary.cpp
