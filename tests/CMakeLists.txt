@@ -18,3 +18,15 @@ foreach(area Maths Collision World Rendering Script Game)
         add_subdirectory(${area})
     endif()
 endforeach()
+
+# Robustness: the fuzz targets' replay test, and the demo's exit codes and hostile inputs run
+# through the real executable (tests/robustness/).
+foreach(area fuzz robustness)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+        add_subdirectory(${area})
+    endif()
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+    add_subdirectory(bench)
+endif()

@@ -21,6 +21,7 @@ packages=(
     libstb-dev zlib1g-dev libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
     libcli11-dev nlohmann-json3-dev libtinyobjloader-dev
     clang libclang-rt-14-dev   # .ci/run: the libFuzzer targets (preset "fuzz")
+    libbullet-dev libembree-dev   # tests/bench: raycast-bench compares with Bullet 3 and Embree 3
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,69 @@
+#pragma once
+// One interface over every engine the benchmark measures. Each engine builds its own form of the
+// scene, then casts spans of rays and writes one RawHit per ray; turning a hit's handle into an
+// object index (Resolve) happens outside the timed loop, so no engine pays for a lookup that is
+// not part of its query.
+#include "BenchScene.h"
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+
+namespace RaycastBench {
+    struct RawHit {
+        std::uintptr_t handle = 0;  // 0: miss; else engine-specific (object pointer, geometry ids)
+        float t = 0.0f;             // world distance along the ray
+    };
+
+    struct BuildStats {
+        double sceneMs = 0.0;            // creating the engine's own objects (not the index)
+        double buildMs = 0.0;            // building the acceleration structure, ready to query
+        std::int64_t sceneBytes = 0;     // heap held by the engine's objects
+        std::int64_t accelBytes = 0;     // heap held by the acceleration structure
+        std::int64_t buildPeakBytes = 0; // highest extra heap during the build
+        std::int64_t reportedBytes = -1; // the structure's own count of its bytes, -1 if it has none
+        std::string accelSource;         // how accelBytes was obtained
+    };
+
+    class Engine {
+    public:
+        virtual ~Engine() = default;
+        virtual BuildStats Build(std::span<const SceneObject> objects) = 0;
+        // Closest hit of each ray within RayLength; out.size() == rays.size().
+        virtual void Cast(std::span<const Ray> rays, std::span<RawHit> out) = 0;
+        // The scene index (position in the objects span given to Build) of a hit; -1 for a miss.
+        virtual int Resolve(std::uintptr_t handle) const = 0;
+    };
+
+    // This project's GameWorld. Modes share one world.
+    enum class OursMode { Closest, Exhaustive, Batch1, Batch2 };
+    class OursEngine : public Engine {
+    public:
+        OursEngine();
+        ~OursEngine() override;
+        BuildStats Build(std::span<const SceneObject> objects) override;
+        void Cast(std::span<const Ray> rays, std::span<RawHit> out) override;
+        int Resolve(std::uintptr_t handle) const override;
+
+        void SetMode(OursMode m) { mode = m; }
+        // Whether GameWorld has a batch closest-hit call (detected at compile time).
+        static bool HasBatch();
+        // A description of the batch call used, or why there is none.
+        static const char* BatchDescription();
+
+    private:
+        struct Impl;
+        std::unique_ptr<Impl> impl;
+        OursMode mode = OursMode::Closest;
+    };
+
+    // Routes Bullet's allocations through the counting malloc; call before anything of Bullet's.
+    void InstallBulletAllocator();
+    std::unique_ptr<Engine> MakeBulletEngine(bool optimiseTree, bool gjkRaytest);
+    std::string BulletVersion();
+
+    enum class EmbreeQuality { Medium, High };
+    std::unique_ptr<Engine> MakeEmbreeEngine(EmbreeQuality quality);
+    std::string EmbreeVersion();
+}

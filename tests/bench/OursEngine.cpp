@@ -1,0 +1,177 @@
+#include "AllocationCounter.h"
+#include "Engines.h"
+
+#include "AABBVolume.h"
+#include "GameWorld.h"
+#include "OBBVolume.h"
+#include "SphereVolume.h"
+
+#include <chrono>
+#include <vector>
+
+namespace RaycastBench {
+    using namespace NCL::CSC8503;
+    using NCL::RayCollision;
+
+    namespace {
+        using Clock = std::chrono::steady_clock;
+        double MsSince(Clock::time_point t0) {
+            return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        }
+
+        // Reads the size of the object list the world keeps whatever its query structure, so that
+        // it can be taken out of the structure's memory.
+        class BenchWorld : public GameWorld {
+        public:
+            std::int64_t ObjectListBytes() const {
+                return static_cast<std::int64_t>(gameObjects.capacity() * sizeof(gameObjects[0]));
+            }
+        };
+
+        // Optional parts of GameWorld's API, detected so that the benchmark measures whichever
+        // implementation it is built with.
+        //  - the batch call: every ray's closest hit, results in input order, hit flags per ray;
+        template <class W>
+        concept HasBatch = requires(const W& w, std::span<const NCL::Ray> rays, std::span<RayCollision> out,
+                                    std::span<std::uint8_t> hit, const RaycastSettings& s) {
+            w.RaycastClosestBatch(rays, out, hit, s, 1);
+        };
+        //  - an explicit build (else the first query builds whatever is built lazily);
+        template <class W>
+        concept HasExplicitUpdate = requires(W& w) { w.UpdateAccelerationStructure(); };
+        //  - the structure's own count of its bytes.
+        template <class W>
+        concept HasStructureBytes = requires(const W& w) { static_cast<std::size_t>(w.GetAccelerationStats().bytes); };
+
+        constexpr bool batchAvailable = HasBatch<GameWorld>;
+
+        // Templates, so that each call is only compiled where it exists.
+        template <class W>
+        void CastBatch(const W& world, std::span<const NCL::Ray> rays, const RaycastSettings& settings, int threads,
+                       std::vector<RayCollision>& hits, std::vector<std::uint8_t>& found, std::span<RawHit> out) {
+            if constexpr (HasBatch<W>) {
+                hits.resize(rays.size());
+                found.assign(rays.size(), 0);
+                world.RaycastClosestBatch(rays, std::span<RayCollision>(hits), std::span<std::uint8_t>(found), settings,
+                                          threads);
+                for (std::size_t i = 0; i < rays.size(); ++i) {
+                    out[i] = found[i] ? RawHit{reinterpret_cast<std::uintptr_t>(hits[i].node), hits[i].rayDistance} : RawHit{};
+                }
+            } else {
+                (void)world, (void)rays, (void)settings, (void)threads, (void)hits, (void)found, (void)out;
+            }
+        }
+
+        template <class W>
+        const char* UpdateStructure(W& world, const RaycastSettings& settings) {
+            if constexpr (HasExplicitUpdate<W>) {
+                world.UpdateAccelerationStructure();
+                return "AddGameObject x N + UpdateAccelerationStructure()";
+            } else {
+                RayCollision first;
+                world.RaycastClosest(NCL::Ray(Vector3(-1.0f, -1.0f, -1.0f), Vector3(1.0f, 1.0f, 1.0f)), first, settings);
+                return "AddGameObject x N + first query";
+            }
+        }
+
+        template <class W>
+        std::int64_t StructureBytes(const W& world) {
+            if constexpr (HasStructureBytes<W>) {
+                return static_cast<std::int64_t>(world.GetAccelerationStats().bytes);
+            } else {
+                (void)world;
+                return -1;
+            }
+        }
+    }
+
+    struct OursEngine::Impl {
+        BenchWorld world;
+        std::vector<std::unique_ptr<GameObject>> staged;
+        RaycastSettings settings;
+        std::vector<RayCollision> exhaustiveHits;
+        std::vector<RayCollision> batchHits;
+        std::vector<std::uint8_t> batchFound;
+    };
+
+    OursEngine::OursEngine() : impl(std::make_unique<Impl>()) {
+        impl->settings.maxDistance = RayLength;
+    }
+    OursEngine::~OursEngine() = default;
+
+    bool OursEngine::HasBatch() { return batchAvailable; }
+    const char* OursEngine::BatchDescription() {
+        return batchAvailable ? "GameWorld::RaycastClosestBatch" : "GameWorld has no RaycastClosestBatch";
+    }
+
+    BuildStats OursEngine::Build(std::span<const SceneObject> objects) {
+        BuildStats stats;
+        {
+            const HeapDelta heap;
+            const auto t0 = Clock::now();
+            impl->staged.reserve(objects.size());
+            for (const SceneObject& s : objects) {
+                auto o = std::make_unique<GameObject>();
+                o->GetTransform().SetPosition(s.centre).SetOrientation(s.orientation);
+                switch (s.type) {
+                    case NCL::VolumeType::Sphere: o->SetBoundingVolume(std::make_unique<NCL::SphereVolume>(s.half.x)); break;
+                    case NCL::VolumeType::AABB: o->SetBoundingVolume(std::make_unique<NCL::AABBVolume>(s.half)); break;
+                    default: o->SetBoundingVolume(std::make_unique<NCL::OBBVolume>(s.half)); break;
+                }
+                impl->staged.push_back(std::move(o));
+            }
+            stats.sceneMs = MsSince(t0);
+            stats.sceneBytes = heap.Bytes();
+        }
+        // The structure: every AddGameObject and the explicit update (or the first query, which
+        // builds a lazily built index); the world's own list of objects is subtracted from the bytes.
+        const HeapDelta heap;
+        ResetHeapPeak();
+        const std::int64_t peakBase = ReadHeap().peakBytes;
+        const auto t0 = Clock::now();
+        for (auto& o : impl->staged) {
+            impl->world.AddGameObject(std::move(o));
+        }
+        const char* how = UpdateStructure(impl->world, impl->settings);
+        stats.buildMs = MsSince(t0);
+        stats.accelBytes = heap.Bytes() - impl->world.ObjectListBytes();
+        stats.sceneBytes += impl->world.ObjectListBytes();
+        stats.buildPeakBytes = ReadHeap().peakBytes - peakBase;
+        stats.reportedBytes = StructureBytes(impl->world);
+        stats.accelSource = std::string("counted heap across ") + how + ", minus the object list";
+        impl->staged.clear();
+        impl->staged.shrink_to_fit();
+        return stats;
+    }
+
+    void OursEngine::Cast(std::span<const Ray> rays, std::span<RawHit> out) {
+        const GameWorld& world = impl->world;
+        const RaycastSettings& settings = impl->settings;
+        switch (mode) {
+            case OursMode::Closest:
+                for (std::size_t i = 0; i < rays.size(); ++i) {
+                    RayCollision c;
+                    out[i] = world.RaycastClosest(rays[i], c, settings)
+                                 ? RawHit{reinterpret_cast<std::uintptr_t>(c.node), c.rayDistance}
+                                 : RawHit{};
+                }
+                break;
+            case OursMode::Exhaustive:
+                for (std::size_t i = 0; i < rays.size(); ++i) {
+                    auto& hits = impl->exhaustiveHits;
+                    out[i] = world.RaycastExhaustive(rays[i], settings, RaycastMode::Closest, hits) > 0
+                                 ? RawHit{reinterpret_cast<std::uintptr_t>(hits[0].node), hits[0].rayDistance}
+                                 : RawHit{};
+                }
+                break;
+            case OursMode::Batch1:
+            case OursMode::Batch2:
+                CastBatch(world, rays, settings, mode == OursMode::Batch1 ? 1 : 2, impl->batchHits, impl->batchFound, out);
+                break;
+        }
+    }
+
+    int OursEngine::Resolve(std::uintptr_t handle) const {
+        return handle ? reinterpret_cast<const GameObject*>(handle)->GetWorldID() : -1;
+    }
+}

@@ -1,0 +1,591 @@
+// raycast-bench: GameWorld's closest-hit query against the tutorial's exhaustive loop, Bullet 3 and
+// Embree 3, on the same deterministic scenes and the same rays, in one process (issue 5).
+// `raycast-bench --help` lists the options; the README gives the command and the table.
+#include "Agreement.h"
+#include "AllocationCounter.h"
+#include "BenchScene.h"
+#include "Engines.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+using namespace RaycastBench;
+
+namespace {
+    using Clock = std::chrono::steady_clock;
+
+    struct Options {
+        std::vector<std::size_t> sizes{1000, 10000, 100000, 1000000};
+        std::size_t incoherentRays = 200000;
+        int width = 1280;
+        int height = 720;
+        int repeats = 3;
+        double budgetSeconds = 30.0;  // most one timed pass of one engine may take before it is cut
+        EmbreeQuality embreeQuality = EmbreeQuality::Medium;
+        bool bulletOptimise = true;
+        bool bulletGjk = false;
+        bool quick = false;
+        int showMismatches = 0;  // print this many disagreeing rays per pair and ray set
+        bool skipExhaustive = false, skipBatch = false, skipBullet = false, skipEmbree = false;
+        std::uint64_t seed = 0x5EED0005ull;
+        std::string commandLine;
+    };
+
+    void PrintHelp() {
+        std::puts(
+            "raycast-bench [options]\n"
+            "  --sizes LIST        object counts, comma separated (1k,10k,100k,1M; default all four)\n"
+            "  --rays N            incoherent rays (default 200k)\n"
+            "  --camera WxH        coherent primary rays, one per pixel (default 1280x720)\n"
+            "  --repeats R         timed passes per engine, the median is reported (default 3)\n"
+            "  --budget S          longest timed pass of one engine before its ray count is cut (default 30 s)\n"
+            "  --embree-quality Q  medium (default) or high\n"
+            "  --no-bullet-optimize  leave Bullet's dbvt as built by insertion (default: optimize())\n"
+            "  --bullet-gjk        Bullet's GJK ray/convex cast instead of its default sub-simplex one\n"
+            "  --seed N            scene and ray seed\n"
+            "  --mismatches K      print the first K disagreeing rays of each pair (to stderr)\n"
+            "  --skip LIST         leave engines out: exhaustive, batch, bullet, embree (comma separated)\n"
+            "  --quick             smoke run: 1k objects, 2k rays, 160x90 camera, one pass; exit status 1\n"
+            "                      when ours differs from the exhaustive loop at all, from Embree other than\n"
+            "                      by near ties, grazing and edge rays, or from Bullet on more than 0.5%\n"
+            "                      of the rays without such a reason");
+    }
+
+    std::optional<Options> ParseOptions(int argc, char** argv) {
+        Options o;
+        for (int i = 0; i < argc; ++i) {
+            if (i) {
+                o.commandLine.push_back(' ');
+            }
+            o.commandLine.append(argv[i]);
+        }
+        auto value = [&](int& i) -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+        for (int i = 1; i < argc; ++i) {
+            const std::string a = argv[i];
+            if (a == "--help" || a == "-h") {
+                PrintHelp();
+                return std::nullopt;
+            } else if (a == "--quick") {
+                o.quick = true;
+            } else if (a == "--sizes") {
+                o.sizes.clear();
+                std::stringstream list(value(i));
+                for (std::string item; std::getline(list, item, ',');) {
+                    const std::size_t n = ParseCount(item);
+                    if (n == 0) {
+                        std::fprintf(stderr, "raycast-bench: --sizes: cannot read '%s'\n", item.c_str());
+                        return std::nullopt;
+                    }
+                    o.sizes.push_back(n);
+                }
+            } else if (a == "--rays") {
+                o.incoherentRays = ParseCount(value(i));
+            } else if (a == "--camera") {
+                const std::string v = value(i);
+                if (std::sscanf(v.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width <= 0 || o.height <= 0) {
+                    std::fprintf(stderr, "raycast-bench: --camera: expected WxH, got '%s'\n", v.c_str());
+                    return std::nullopt;
+                }
+            } else if (a == "--repeats") {
+                o.repeats = std::max(1, std::atoi(value(i).c_str()));
+            } else if (a == "--budget") {
+                o.budgetSeconds = std::max(0.1, std::atof(value(i).c_str()));
+            } else if (a == "--embree-quality") {
+                const std::string v = value(i);
+                if (v != "medium" && v != "high") {
+                    std::fprintf(stderr, "raycast-bench: --embree-quality: medium or high, got '%s'\n", v.c_str());
+                    return std::nullopt;
+                }
+                o.embreeQuality = v == "high" ? EmbreeQuality::High : EmbreeQuality::Medium;
+            } else if (a == "--no-bullet-optimize") {
+                o.bulletOptimise = false;
+            } else if (a == "--bullet-gjk") {
+                o.bulletGjk = true;
+            } else if (a == "--skip") {
+                std::stringstream list(value(i));
+                for (std::string item; std::getline(list, item, ',');) {
+                    bool* flag = item == "exhaustive" ? &o.skipExhaustive : item == "batch" ? &o.skipBatch
+                               : item == "bullet" ? &o.skipBullet : item == "embree" ? &o.skipEmbree : nullptr;
+                    if (!flag) {
+                        std::fprintf(stderr, "raycast-bench: --skip: unknown engine '%s'\n", item.c_str());
+                        return std::nullopt;
+                    }
+                    *flag = true;
+                }
+            } else if (a == "--mismatches") {
+                o.showMismatches = std::max(0, std::atoi(value(i).c_str()));
+            } else if (a == "--seed") {
+                o.seed = std::strtoull(value(i).c_str(), nullptr, 0);
+            } else {
+                std::fprintf(stderr, "raycast-bench: unknown option '%s' (try --help)\n", a.c_str());
+                return std::nullopt;
+            }
+        }
+        if (o.quick) {
+            o.sizes = {1000};
+            o.incoherentRays = 2000;
+            o.width = 160;
+            o.height = 90;
+            o.repeats = 1;
+        }
+        if (o.incoherentRays == 0) {
+            std::fprintf(stderr, "raycast-bench: --rays must be positive\n");
+            return std::nullopt;
+        }
+        return o;
+    }
+
+    // ---- What is run --------------------------------------------------------------------------
+
+    enum EngineId { Exhaustive, Ours, Batch1, Batch2, Bullet, Embree, EngineCount };
+    const char* const engineNames[EngineCount] = {"exhaustive loop", "ours RaycastClosest", "ours batch, 1 thread",
+                                                  "ours batch, 2 threads", "Bullet", "Embree"};
+
+    // Ray counts by engine and scene size: every ray, except for the exhaustive loop (small scenes
+    // only, a prefix of the incoherent rays and every k-th camera row) and Bullet at 1M.
+    struct RayPlan {
+        bool run = true;
+        std::size_t incoherent = 0;  // prefix length; 0 = every ray
+        int rowStride = 1;           // every rowStride-th camera row
+    };
+    RayPlan PlanFor(EngineId e, std::size_t n, const Options& o) {
+        if (o.quick) {
+            return {};
+        }
+        switch (e) {
+            case Exhaustive:
+                if (n <= 1000) return {true, 20000, 8};
+                if (n <= 10000) return {true, 4000, 48};
+                return {false, 0, 1};
+            case Bullet:
+                if (n <= 100000) return {true, 0, n <= 10000 ? 1 : 4};
+                return {true, 20000, 16};
+            default:
+                return {};
+        }
+    }
+
+    struct Timing {
+        bool run = false;
+        std::size_t rays = 0;
+        double nsPerRay = 0.0;
+        bool cut = false;  // ray count reduced by --budget
+    };
+
+
+    struct EngineRun {
+        bool available = false;
+        BuildStats build;
+        Timing timing[2];    // incoherent, coherent
+        Answers answers[2];
+    };
+
+    double Median(std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        const std::size_t m = v.size() / 2;
+        return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+    }
+
+    double SecondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+    // Warm-up pass over up to 20k rays, a budget probe, then `repeats` timed passes.
+    Timing TimeEngine(Engine& engine, RaySubset subset, bool incoherent, const CameraRays& camera, int rowStride,
+                      const Options& o, Answers& answers, std::size_t totalRays) {
+        Timing t;
+        t.run = true;
+        std::vector<RawHit> out(subset.rays.size());
+        const std::size_t warm = std::min<std::size_t>(subset.rays.size(), 20000);
+        auto t0 = Clock::now();
+        engine.Cast(std::span<const Ray>(subset.rays.data(), warm), std::span<RawHit>(out.data(), warm));
+        const double estimate = SecondsSince(t0) / static_cast<double>(std::max<std::size_t>(warm, 1)) *
+                                static_cast<double>(subset.rays.size());
+        if (estimate > o.budgetSeconds) {
+            const double keep = o.budgetSeconds / estimate;
+            if (incoherent) {
+                subset = Prefix(subset.rays, std::max<std::size_t>(1000, static_cast<std::size_t>(keep * static_cast<double>(subset.rays.size()))));
+            } else {
+                subset = EveryNthRow(camera, static_cast<int>(std::ceil(rowStride / keep)));
+            }
+            out.resize(subset.rays.size());
+            t.cut = true;
+        }
+        std::vector<double> ns;
+        for (int r = 0; r < o.repeats; ++r) {
+            t0 = Clock::now();
+            engine.Cast(subset.rays, out);
+            ns.push_back(SecondsSince(t0) * 1e9 / static_cast<double>(subset.rays.size()));
+        }
+        t.rays = subset.rays.size();
+        t.nsPerRay = Median(ns);
+        answers.object.assign(totalRays, -2);
+        answers.t.assign(totalRays, 0.0f);
+        for (std::size_t i = 0; i < subset.rays.size(); ++i) {
+            answers.object[subset.index[i]] = engine.Resolve(out[i].handle);
+            answers.t[subset.index[i]] = out[i].t;
+        }
+        return t;
+    }
+
+    // ---- Printing -------------------------------------------------------------------------------
+
+    std::string Fixed(double v, int digits) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+        return buf;
+    }
+    std::string Thousands(std::size_t n) {
+        const std::string digits = std::to_string(n);
+        std::string s;
+        for (std::size_t i = 0; i < digits.size(); ++i) {
+            if (i && (digits.size() - i) % 3 == 0) {
+                s.push_back(',');
+            }
+            s.push_back(digits[i]);
+        }
+        return s;
+    }
+    std::string NsCell(const Timing& t, std::size_t allRays) {
+        if (!t.run) {
+            return "n/a";
+        }
+        std::string s = Fixed(t.nsPerRay, t.nsPerRay < 100 ? 1 : 0);
+        if (t.rays != allRays) {
+            s += " (" + Thousands(t.rays) + (t.cut ? " rays, cut" : " rays") + ")";
+        }
+        return s;
+    }
+    std::string Ratio(const Timing& ours, const Timing& other) {
+        if (!ours.run || !other.run || !(ours.nsPerRay > 0)) {
+            return "n/a";
+        }
+        const double r = other.nsPerRay / ours.nsPerRay;
+        return Fixed(r, r < 0.1 ? 4 : 2) + "x";
+    }
+
+    // The 1-minute load average: other work on the machine skews every figure.
+    std::string LoadAverage() {
+        std::ifstream f("/proc/loadavg");
+        std::string one;
+        f >> one;
+        return one.empty() ? "unknown" : one;
+    }
+
+    std::string CpuName() {
+        std::ifstream f("/proc/cpuinfo");
+        for (std::string line; std::getline(f, line);) {
+            if (line.rfind("model name", 0) == 0) {
+                const auto p = line.find(':');
+                return p == std::string::npos ? line : line.substr(p + 2);
+            }
+        }
+        return "unknown CPU";
+    }
+
+    struct SizeResult {
+        std::size_t n = 0;
+        EngineRun runs[EngineCount];
+        Agreement agree[6][2];  // pairs below, by ray set
+        std::size_t insideRays[2] = {0, 0};
+        std::vector<char> inside[2];  // per ray: its origin is inside an object
+        std::size_t rayCount[2] = {0, 0};
+    };
+    const char* const pairNames[6] = {"ours vs exhaustive loop", "ours vs Bullet", "ours vs Embree",
+                                      "Bullet vs Embree", "batch 1 thread vs ours", "batch 2 threads vs ours"};
+    const EngineId pairs[6][2] = {{Ours, Exhaustive}, {Ours, Bullet}, {Ours, Embree},
+                                  {Bullet, Embree}, {Batch1, Ours}, {Batch2, Ours}};
+
+    void PrintSize(const SizeResult& r) {
+        const std::size_t spheres = (r.n + 2) / 3, aabbs = (r.n + 1) / 3, obbs = r.n / 3;
+        std::printf("\n### %s objects (%s spheres, %s AABBs, %s OBBs)\n\n", Thousands(r.n).c_str(),
+                    Thousands(spheres).c_str(), Thousands(aabbs).c_str(), Thousands(obbs).c_str());
+        std::printf("| engine | build ms | index B/object | total B/object | incoherent ns/ray | coherent ns/ray |\n");
+        std::printf("|---|--:|--:|--:|--:|--:|\n");
+        for (int e = 0; e < EngineCount; ++e) {
+            const EngineRun& run = r.runs[e];
+            const bool buildRow = e == Ours || e == Bullet || e == Embree;
+            const double n = static_cast<double>(r.n);
+            std::printf("| %s | %s | %s | %s | %s | %s |\n", engineNames[e],
+                        buildRow && run.available ? Fixed(run.build.buildMs, 1).c_str() : "",
+                        buildRow && run.available ? Fixed(static_cast<double>(run.build.accelBytes) / n, 1).c_str() : "",
+                        buildRow && run.available ? Fixed(static_cast<double>(run.build.accelBytes + run.build.sceneBytes) / n, 1).c_str() : "",
+                        NsCell(run.timing[0], r.rayCount[0]).c_str(), NsCell(run.timing[1], r.rayCount[1]).c_str());
+        }
+        const Timing* o = r.runs[Ours].timing;
+        std::printf("\nThroughput, ours / other (times faster): Bullet %s incoherent, %s coherent; "
+                    "Embree %s incoherent, %s coherent.\n",
+                    Ratio(o[0], r.runs[Bullet].timing[0]).c_str(), Ratio(o[1], r.runs[Bullet].timing[1]).c_str(),
+                    Ratio(o[0], r.runs[Embree].timing[0]).c_str(), Ratio(o[1], r.runs[Embree].timing[1]).c_str());
+        const BuildStats& ob = r.runs[Ours].build;
+        std::printf("Index bytes: ours %s%s; Bullet %s; Embree %s.\n", ob.accelSource.c_str(),
+                    ob.reportedBytes >= 0 ? (" (the structure itself reports " +
+                                             Fixed(static_cast<double>(ob.reportedBytes) / static_cast<double>(r.n), 1) +
+                                             " B/object)").c_str() : "",
+                    r.runs[Bullet].build.accelSource.c_str(), r.runs[Embree].build.accelSource.c_str());
+        std::printf("Build peak (extra heap while building): ours %.1f B/object, Bullet %.1f, Embree %.1f; "
+                    "creating the engine's objects (not in build ms): ours %.1f ms, Bullet %.1f ms, Embree %.1f ms.\n",
+                    static_cast<double>(r.runs[Ours].build.buildPeakBytes) / static_cast<double>(r.n),
+                    static_cast<double>(r.runs[Bullet].build.buildPeakBytes) / static_cast<double>(r.n),
+                    static_cast<double>(r.runs[Embree].build.buildPeakBytes) / static_cast<double>(r.n),
+                    r.runs[Ours].build.sceneMs, r.runs[Bullet].build.sceneMs, r.runs[Embree].build.sceneMs);
+
+        std::printf("\nAgreement on the closest object (rays starting inside an object left out: %s of %s "
+                    "incoherent, %s of %s coherent):\n\n",
+                    Thousands(r.insideRays[0]).c_str(), Thousands(r.rayCount[0]).c_str(),
+                    Thousands(r.insideRays[1]).c_str(), Thousands(r.rayCount[1]).c_str());
+        std::printf("| pair | incoherent | coherent |\n|---|--:|--:|\n");
+        for (int p = 0; p < 6; ++p) {
+            if (!r.runs[pairs[p][0]].timing[0].run || !r.runs[pairs[p][1]].timing[0].run) {
+                continue;
+            }
+            std::string cells[2];
+            for (int s = 0; s < 2; ++s) {
+                const Agreement& g = r.agree[p][s];
+                cells[s] = Fixed(g.Percent(), 3) + "% of " + Thousands(g.compared);
+                if (g.Differ()) {
+                    cells[s] += " (" + Thousands(g.Differ()) + " differ: " + Thousands(g.nearTies) + " near ties, " +
+                                Thousands(g.grazing) + " grazing, " + Thousands(g.edges) + " edge, " +
+                                Thousands(g.nearOrigin) + " near origin, " +
+                                Thousands(g.Unexplained()) + " unexplained)";
+                }
+                if (p == 0 || p >= 4) {
+                    cells[s] += "; identical distance " + Fixed(g.compared ? 100.0 * static_cast<double>(g.identical) / static_cast<double>(g.compared) : 0.0, 3) + "%";
+                }
+            }
+            std::printf("| %s | %s | %s |\n", pairNames[p], cells[0].c_str(), cells[1].c_str());
+        }
+        for (int s = 0; s < 2; ++s) {
+            const Answers& ao = r.runs[Ours].answers[s];
+            const Answers& ab = r.runs[Bullet].answers[s];
+            const Answers& ae = r.runs[Embree].answers[s];
+            if (ao.object.empty() || ab.object.empty() || ae.object.empty()) {
+                continue;
+            }
+            std::size_t bulletOdd = 0, embreeOdd = 0, oursOdd = 0, allDiffer = 0;
+            for (std::size_t i = 0; i < ao.object.size(); ++i) {
+                if (ao.object[i] == -2 || ab.object[i] == -2 || ae.object[i] == -2 || r.inside[s][i]) {
+                    continue;
+                }
+                const int o = ao.object[i], b = ab.object[i], e = ae.object[i];
+                bulletOdd += (o == e && b != o) ? 1 : 0;
+                embreeOdd += (o == b && e != o) ? 1 : 0;
+                oursOdd += (b == e && o != b) ? 1 : 0;
+                allDiffer += (o != b && o != e && b != e) ? 1 : 0;
+            }
+            std::printf("%s%s rays, two against one: Bullet alone %s, Embree alone %s, ours alone %s, all three differ %s.\n",
+                        s == 0 ? "\n" : "", s == 0 ? "Incoherent" : "Coherent", Thousands(bulletOdd).c_str(),
+                        Thousands(embreeOdd).c_str(), Thousands(oursOdd).c_str(), Thousands(allDiffer).c_str());
+        }
+        std::printf("\nNear tie: both hit, distances within 1e-3 + 1e-4 t. Grazing: the nearer answer is an object the "
+                    "ray passes within 0.05 + 5e-4 t of (closest approach, by golden-section search on the exact "
+                    "signed distance). Edge: the nearer answer is a box entered within 1e-3 + 1e-4 t of one of its edges, where "
+                    "triangle tests that are not watertight can slip through. Near origin: the nearer answer is hit within 0.05 "
+                    "of the origin (inside Bullet's 0.04 collision margin). Unexplained: none of these. Identical "
+                    "distance: same object and bit-equal distance.\n");
+    }
+
+    void PrintSummary(const std::vector<SizeResult>& results) {
+        std::printf("\n## Summary (one thread; ns per ray; ratio = how many times ours' throughput)\n\n");
+        std::printf("| objects | ours incoh. | Bullet incoh. | Embree incoh. | ours/Bullet | ours/Embree "
+                    "| ours coh. | Bullet coh. | Embree coh. | ours/Bullet | ours/Embree | build ms ours / Bullet / Embree "
+                    "| index B/object ours / Bullet / Embree | batch incoh. 1 / 2 threads |\n");
+        std::printf("|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n");
+        for (const SizeResult& r : results) {
+            const auto& ru = r.runs;
+            auto ns = [](const Timing& t) { return t.run ? Fixed(t.nsPerRay, t.nsPerRay < 100 ? 1 : 0) : std::string("n/a"); };
+            auto bpo = [&](int e) {
+                return ru[e].available ? Fixed(static_cast<double>(ru[e].build.accelBytes) / static_cast<double>(r.n), 0) : "n/a";
+            };
+            auto ms = [&](int e) { return ru[e].available ? Fixed(ru[e].build.buildMs, 1) : "n/a"; };
+            const std::string batch = ru[Batch1].timing[0].run && ru[Batch2].timing[0].run
+                ? ns(ru[Batch1].timing[0]) + " / " + ns(ru[Batch2].timing[0]) + " (" +
+                      Fixed(ru[Batch1].timing[0].nsPerRay / ru[Batch2].timing[0].nsPerRay, 2) + "x)"
+                : std::string("n/a");
+            std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s / %s | %s / %s / %s | %s |\n",
+                        CountName(r.n).c_str(), ns(ru[Ours].timing[0]).c_str(), ns(ru[Bullet].timing[0]).c_str(),
+                        ns(ru[Embree].timing[0]).c_str(), Ratio(ru[Ours].timing[0], ru[Bullet].timing[0]).c_str(),
+                        Ratio(ru[Ours].timing[0], ru[Embree].timing[0]).c_str(), ns(ru[Ours].timing[1]).c_str(),
+                        ns(ru[Bullet].timing[1]).c_str(), ns(ru[Embree].timing[1]).c_str(),
+                        Ratio(ru[Ours].timing[1], ru[Bullet].timing[1]).c_str(),
+                        Ratio(ru[Ours].timing[1], ru[Embree].timing[1]).c_str(), ms(Ours).c_str(), ms(Bullet).c_str(),
+                        ms(Embree).c_str(),
+                        bpo(Ours).c_str(), bpo(Bullet).c_str(), bpo(Embree).c_str(), batch.c_str());
+        }
+
+        const SizeResult* at100k = nullptr;
+        for (const SizeResult& r : results) {
+            at100k = r.n == 100000 ? &r : at100k;
+        }
+        std::printf("\n## Targets (issue 5, at 100k objects, one thread, incoherent rays)\n\n");
+        if (!at100k) {
+            std::printf("100k objects were not run (add 100k to --sizes).\n");
+            return;
+        }
+        const auto& ru = at100k->runs;
+        const Timing& ours = ru[Ours].timing[0];
+        auto row = [](const char* what, const char* goal, const std::string& measured, std::optional<bool> pass) {
+            std::printf("| %s | %s | %s | %s |\n", what, goal, measured.c_str(), !pass ? "n/a" : (*pass ? "PASS" : "MISS"));
+        };
+        auto ratio = [&](const Timing& other) -> std::optional<double> {
+            return ours.run && other.run ? std::optional<double>(other.nsPerRay / ours.nsPerRay) : std::nullopt;
+        };
+        std::printf("| target | goal | measured | result |\n|---|---|--:|---|\n");
+        const auto rb = ratio(ru[Bullet].timing[0]);
+        row("throughput vs Bullet", ">= 30x", rb ? Fixed(*rb, 2) + "x" : "n/a", rb ? std::optional<bool>(*rb >= 30.0) : std::nullopt);
+        const auto re = ratio(ru[Embree].timing[0]);
+        row("throughput vs Embree", ">= 2x", re ? Fixed(*re, 2) + "x" : "n/a", re ? std::optional<bool>(*re >= 2.0) : std::nullopt);
+        row("incoherent ray", "< 0.5 us", Fixed(ours.nsPerRay / 1000.0, 3) + " us", ours.nsPerRay < 500.0);
+        row("build, 100k objects", "< 50 ms", Fixed(ru[Ours].build.buildMs, 1) + " ms", ru[Ours].build.buildMs < 50.0);
+        // The target is the tree's memory: the structure's own count where it gives one, with the
+        // heap counted across the build (which also holds retained build scratch) beside it.
+        const double counted = static_cast<double>(ru[Ours].build.accelBytes) / 100000.0;
+        const double reported = static_cast<double>(ru[Ours].build.reportedBytes) / 100000.0;
+        if (ru[Ours].build.reportedBytes >= 0) {
+            row("tree memory", "< 64 B/object", Fixed(reported, 1) + " B (counted heap " + Fixed(counted, 1) + " B)",
+                reported < 64.0);
+        } else {
+            row("tree memory", "< 64 B/object", Fixed(counted, 1) + " B (counted heap)", counted < 64.0);
+        }
+        const Timing& b1 = ru[Batch1].timing[0];
+        const Timing& b2 = ru[Batch2].timing[0];
+        if (b1.run && b2.run) {
+            const double s = b1.nsPerRay / b2.nsPerRay;
+            row("batch, 2 threads vs 1", ">= 1.8x", Fixed(s, 2) + "x", s >= 1.8);
+        } else {
+            row("batch, 2 threads vs 1", ">= 1.8x", "n/a (no batch call)", std::nullopt);
+        }
+    }
+}
+
+int main(int argc, char** argv) {
+    InstallBulletAllocator();  // before Bullet allocates anything
+    const std::optional<Options> parsed = ParseOptions(argc, argv);
+    if (!parsed) {
+        return argc > 1 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) ? 0 : 2;
+    }
+    const Options& o = *parsed;
+
+    std::printf("# raycast-bench\n\n");
+    std::printf("Command: `%s`\n", o.commandLine.c_str());
+    std::printf("Reproduce: `cmake --preset release && cmake --build --preset release --target raycast-bench && "
+                "build/release/tests/bench/raycast-bench`\n");
+    std::printf("Machine: %s, %u hardware threads. Bullet %s (btCollisionWorld, btDbvtBroadphase with deferred pairs%s, rayTest with "
+                "ClosestRayResultCallback, %s ray/convex test), Embree %s (threads=1 device, RTC_BUILD_QUALITY_%s, point spheres + 12 "
+                "triangles per box, rtcIntersect1).\n",
+                CpuName().c_str(), std::thread::hardware_concurrency(), BulletVersion().c_str(),
+                o.bulletOptimise ? " + optimize()" : "", o.bulletGjk ? "GJK" : "sub-simplex", EmbreeVersion().c_str(),
+                o.embreeQuality == EmbreeQuality::High ? "HIGH" : "MEDIUM");
+    std::printf("Load average (1 min) at start: %s.\n", LoadAverage().c_str());
+#ifndef NDEBUG
+    std::printf("WARNING: assertions are on; figures are only meaningful from the release preset.\n");
+#endif
+    std::printf("Rays: %s incoherent (origins uniform in the 1000 x 100 x 1000 volume, directions uniform, "
+                "length %.0f) and %dx%d coherent camera rays (BuildRayFromMouse per pixel). Median of %d timed "
+                "passes after a warm-up pass, one thread except the batch rows. Batch: %s.\n",
+                Thousands(o.incoherentRays).c_str(), static_cast<double>(RayLength), o.width, o.height, o.repeats,
+                OursEngine::BatchDescription());
+    std::fflush(stdout);
+
+    const std::vector<Ray> incoherent = MakeIncoherentRays(o.incoherentRays, o.seed ^ 0xA5A5A5A5ull);
+    const CameraRays camera = MakeCameraRays(o.width, o.height);
+
+    std::vector<SizeResult> results;
+    bool agreementOk = true;
+    for (const std::size_t n : o.sizes) {
+        SizeResult r;
+        r.n = n;
+        r.rayCount[0] = incoherent.size();
+        r.rayCount[1] = camera.rays.size();
+        const std::vector<SceneObject> objects = MakeScene(n, o.seed + n);
+
+        std::vector<char>* inside = r.inside;
+        {
+            const InsideOracle oracle(objects);
+            for (int s = 0; s < 2; ++s) {
+                const std::vector<Ray>& rays = s == 0 ? incoherent : camera.rays;
+                inside[s].resize(rays.size());
+                for (std::size_t i = 0; i < rays.size(); ++i) {
+                    inside[s][i] = oracle.Inside(rays[i].GetPosition()) ? 1 : 0;
+                    r.insideRays[s] += static_cast<std::size_t>(inside[s][i]);
+                }
+            }
+        }
+
+        OursEngine ours;
+        std::unique_ptr<Engine> bullet, embree;
+        r.runs[Ours].build = ours.Build(objects);
+        if (!o.skipBullet) {
+            bullet = MakeBulletEngine(o.bulletOptimise, o.bulletGjk);
+            r.runs[Bullet].build = bullet->Build(objects);
+        }
+        if (!o.skipEmbree) {
+            embree = MakeEmbreeEngine(o.embreeQuality);
+            r.runs[Embree].build = embree->Build(objects);
+        }
+        r.runs[Exhaustive].available = !o.skipExhaustive;
+        r.runs[Ours].available = true;
+        r.runs[Batch1].available = r.runs[Batch2].available = OursEngine::HasBatch() && !o.skipBatch;
+        r.runs[Bullet].available = bullet != nullptr;
+        r.runs[Embree].available = embree != nullptr;
+
+        for (int e = 0; e < EngineCount; ++e) {
+            EngineRun& run = r.runs[e];
+            const RayPlan plan = PlanFor(static_cast<EngineId>(e), n, o);
+            if (!run.available || !plan.run) {
+                continue;
+            }
+            Engine* engine = e == Bullet ? bullet.get() : e == Embree ? embree.get() : &ours;
+            ours.SetMode(e == Exhaustive ? OursMode::Exhaustive : e == Batch1 ? OursMode::Batch1
+                         : e == Batch2 ? OursMode::Batch2 : OursMode::Closest);
+            std::fprintf(stderr, "[%s] %s ...\n", CountName(n).c_str(), engineNames[e]);
+            run.timing[0] = TimeEngine(*engine, Prefix(incoherent, plan.incoherent ? plan.incoherent : incoherent.size()),
+                                       true, camera, 1, o, run.answers[0], incoherent.size());
+            run.timing[1] = TimeEngine(*engine, EveryNthRow(camera, plan.rowStride), false, camera, plan.rowStride, o,
+                                       run.answers[1], camera.rays.size());
+        }
+        for (int p = 0; p < 6; ++p) {
+            for (int s = 0; s < 2; ++s) {
+                if (r.runs[pairs[p][0]].timing[s].run && r.runs[pairs[p][1]].timing[s].run) {
+                    const std::string what = CountName(n) + " " + pairNames[p] + (s == 0 ? ", incoherent" : ", coherent");
+                    r.agree[p][s] = Compare(r.runs[pairs[p][0]].answers[s], r.runs[pairs[p][1]].answers[s], inside[s],
+                                            s == 0 ? std::span<const Ray>(incoherent) : std::span<const Ray>(camera.rays),
+                                            objects, o.showMismatches, what.c_str());
+                    // Ours must match the exhaustive loop and the batch call must match ours exactly;
+                    // every difference from Embree must be explained (near tie, grazing, edge), and
+                    // all but 0.5% of those from Bullet (its sub-simplex cast is approximate).
+                    const Agreement& g = r.agree[p][s];
+                    if (p == 0 || p >= 4) {
+                        agreementOk = agreementOk && g.same == g.compared && g.identical == g.compared;
+                    } else if (p == 2) {
+                        agreementOk = agreementOk && g.Unexplained() == 0;
+                    } else if (p == 1) {
+                        agreementOk = agreementOk && static_cast<double>(g.Unexplained()) <= 0.005 * static_cast<double>(g.compared);
+                    }
+                }
+            }
+        }
+        PrintSize(r);
+        std::fflush(stdout);
+        for (auto& run : r.runs) {
+            for (auto& a : run.answers) {
+                a = {};
+            }
+        }
+        results.push_back(std::move(r));
+    }
+    PrintSummary(results);
+    std::printf("\nLoad average (1 min) at the end: %s.\n", LoadAverage().c_str());
+    if (o.quick) {
+        std::printf("\nquick agreement check: %s\n", agreementOk ? "ok" : "FAILED");
+        return agreementOk ? 0 : 1;
+    }
+    return 0;
+}
