@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(NCL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
 option(NCL_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(NCL_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang; preset \"fuzz\")" OFF)
 
 # One place for the project's warning flags; every target links this.
 add_library(ncl_warnings INTERFACE)
@@ -23,4 +24,6 @@ add_subdirectory(CSC8503)
 if(NCL_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+elseif(NCL_BUILD_FUZZERS)
+    add_subdirectory(tests/fuzz)
 endif()

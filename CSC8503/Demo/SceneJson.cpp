@@ -16,6 +16,18 @@ namespace {
     json Vec(const Vector2& v) { return json::array({v.x, v.y}); }
     json Quat(const Quaternion& q) { return json::array({q.x, q.y, q.z, q.w}); }
 
+    // A name as a JSON string that dump() can always write: nlohmann::json throws on invalid
+    // UTF-8 at dump time, so each bad byte becomes U+FFFD here, once, where the text is made.
+    json Name(const std::string& name) {
+        json j = name;
+        try {
+            (void)j.dump();
+            return j;
+        } catch (const json::exception&) {
+            return json::parse(json(name).dump(-1, ' ', false, json::error_handler_t::replace));
+        }
+    }
+
     json VolumeToJson(const CollisionVolume* v) {
         if (!v) {
             return nullptr;
@@ -47,7 +59,7 @@ json NCL::CSC8503::SceneToJson(const GameWorld& world, const Vector2& viewport) 
     json objects = json::array();
     for (const auto& o : world.GetObjects()) {
         const Transform& t = o->GetTransform();
-        objects.push_back({{"name", o->GetName()},
+        objects.push_back({{"name", Name(o->GetName())},
                            {"id", o->GetWorldID()},
                            {"layer", o->GetLayer()},
                            {"active", o->IsActive()},
@@ -78,7 +90,7 @@ json NCL::CSC8503::RayEventToJson(const RayEvent& e) {
                 {"hitFromInside", e.hitFromInside}}}};
     j["mousePixel"] = e.source == RayEvent::Source::Mouse ? Vec(e.mousePixel) : json(nullptr);
     if (e.hit) {
-        j["hit"] = {{"object", e.objectName},
+        j["hit"] = {{"object", Name(e.objectName)},
                     {"id", e.objectID},
                     {"layer", e.objectLayer},
                     {"distance", e.collision.rayDistance},

@@ -1,0 +1,41 @@
+# Fuzz targets (targets/FuzzTargets.h) and their replay test.
+#   FuzzReplayTests   every build: runs each file of corpus/<target>/ and regressions/<target>/
+#                     through its target, so every crash ever found stays fixed.
+#   fuzz-<target>     with -DNCL_BUILD_FUZZERS=ON and clang (preset "fuzz"): libFuzzer binaries;
+#                     run_all.sh runs each for a while.
+if(NOT TARGET CSC8503Script OR NOT TARGET OpenGLRendering)
+    return()
+endif()
+find_package(nlohmann_json REQUIRED)
+
+# Only what the targets exercise: the script library, the image reader and the JSON writer
+# (SceneJson.cpp, compiled here so that the fuzzers do not pull in the game and the renderer).
+add_library(ncl_fuzz_targets STATIC
+    targets/ScriptFuzzTarget.cpp
+    targets/ImageFuzzTarget.cpp
+    targets/JsonFuzzTarget.cpp
+    ${PROJECT_SOURCE_DIR}/CSC8503/Demo/SceneJson.cpp)
+target_include_directories(ncl_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/targets
+    ${PROJECT_SOURCE_DIR}/CSC8503/Demo ${PROJECT_SOURCE_DIR}/CSC8503/Game)
+target_link_libraries(ncl_fuzz_targets PUBLIC CSC8503Script OpenGLRendering CSC8503Common
+    nlohmann_json::nlohmann_json PRIVATE ncl_warnings)
+
+if(NCL_BUILD_TESTS)
+    add_executable(FuzzReplayTests FuzzReplayTests.cpp)
+    target_link_libraries(FuzzReplayTests PRIVATE ncl_fuzz_targets GTest::gtest GTest::gtest_main ncl_warnings)
+    target_compile_definitions(FuzzReplayTests PRIVATE NCL_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    gtest_discover_tests(FuzzReplayTests DISCOVERY_TIMEOUT 60)
+endif()
+
+if(NCL_BUILD_FUZZERS)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        message(FATAL_ERROR "NCL_BUILD_FUZZERS needs clang (libFuzzer): use the \"fuzz\" preset")
+    endif()
+    foreach(target Script Image Json)
+        string(TOLOWER ${target} name)
+        add_executable(fuzz-${name} targets/FuzzerMain.cpp)
+        target_compile_definitions(fuzz-${name} PRIVATE NCL_FUZZ_TARGET=${target}Target)
+        target_link_libraries(fuzz-${name} PRIVATE ncl_fuzz_targets ncl_warnings)
+        target_link_options(fuzz-${name} PRIVATE -fsanitize=fuzzer)
+    endforeach()
+endif()

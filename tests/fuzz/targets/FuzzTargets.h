@@ -1,0 +1,24 @@
+#pragma once
+// The fuzz targets, as plain functions so that one body serves two drivers:
+//   - libFuzzer (FuzzerMain.cpp, built with NCL_BUILD_FUZZERS and clang's -fsanitize=fuzzer),
+//   - FuzzReplayTests (a GoogleTest in every build), which feeds each file of the seed corpora
+//     and of tests/fuzz/regressions/<target>/ through the same function.
+// Each returns 0; a broken invariant calls std::abort(), which both drivers report as a crash.
+#include <cstddef>
+#include <cstdint>
+
+namespace NCL::Fuzz {
+    // The script language: ParseScript on the bytes as text; when it parses, every frame of the
+    // ScriptRunner is run (bounded: scripts of more than MaxRunFrames frames run their first
+    // MaxRunFrames) and the frame count is checked against TotalFrames().
+    int ScriptTarget(const std::uint8_t* data, std::size_t size);
+    // The texture/PNG loader: DecodeImage on the bytes; a success must give a non-empty image
+    // with width * height * 4 bytes, within the decoder's dimension limit.
+    int ImageTarget(const std::uint8_t* data, std::size_t size);
+    // The JSON the demo writes (SceneToJson, RayEventToJson): a world and ray events built from
+    // the bytes (names with any bytes, floats with any bit pattern, NaN and infinities included)
+    // are written as the demo writes them and must re-parse with nlohmann::json.
+    int JsonTarget(const std::uint8_t* data, std::size_t size);
+
+    constexpr long long MaxRunFrames = 200000;
+}
