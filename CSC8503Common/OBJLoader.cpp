@@ -5,23 +5,32 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 
 using namespace NCL;
 
 bool NCL::LoadOBJ(const std::string& path, std::shared_ptr<const TriangleMesh>& out, std::string& error) {
-    std::ifstream probe(path);
-    if (!probe) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
         error = path + ": cannot read: " + std::strerror(errno);
         return false;
     }
-    probe.close();
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) {
+        error = path + ": cannot read: " + std::strerror(errno);
+        return false;
+    }
+    return LoadOBJFromText(text, path, out, error);
+}
 
+bool NCL::LoadOBJFromText(const std::string& text, const std::string& path, std::shared_ptr<const TriangleMesh>& out,
+                          std::string& error) {
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;
-    config.mtl_search_path = "";  // materials are not used
     tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(path, config)) {
+    // Materials are not used: an empty material text means "mtllib" lines load nothing from disk.
+    if (!reader.ParseFromString(text, std::string(), config)) {
         error = path + ": " + (reader.Error().empty() ? std::string("not an OBJ file") : reader.Error());
         while (!error.empty() && (error.back() == '\n' || error.back() == '\r')) {
             error.pop_back();

@@ -8,12 +8,13 @@ if(NOT TARGET CSC8503Script OR NOT TARGET OpenGLRendering)
 endif()
 find_package(nlohmann_json REQUIRED)
 
-# Only what the targets exercise: the script library, the image reader and the JSON writer
+# Only what the targets exercise: the script library, the image reader, the OBJ loader and the JSON writer
 # (SceneJson.cpp, compiled here so that the fuzzers do not pull in the game and the renderer).
 add_library(ncl_fuzz_targets STATIC
     targets/ScriptFuzzTarget.cpp
     targets/ImageFuzzTarget.cpp
     targets/JsonFuzzTarget.cpp
+    targets/ObjFuzzTarget.cpp
     ${PROJECT_SOURCE_DIR}/CSC8503/Demo/SceneJson.cpp)
 target_include_directories(ncl_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/targets
     ${PROJECT_SOURCE_DIR}/CSC8503/Demo ${PROJECT_SOURCE_DIR}/CSC8503/Game)
@@ -31,7 +32,7 @@ if(NCL_BUILD_FUZZERS)
     if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
         message(FATAL_ERROR "NCL_BUILD_FUZZERS needs clang (libFuzzer): use the \"fuzz\" preset")
     endif()
-    foreach(target Script Image Json)
+    foreach(target Script Image Json Obj)
         string(TOLOWER ${target} name)
         add_executable(fuzz-${name} targets/FuzzerMain.cpp)
         target_compile_definitions(fuzz-${name} PRIVATE NCL_FUZZ_TARGET=${target}Target)

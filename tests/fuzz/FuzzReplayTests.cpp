@@ -58,9 +58,15 @@ TEST(FuzzReplay, JsonCorpusAndRegressions) {
     ReplayFolder("regressions", "json", NCL::Fuzz::JsonTarget);
 }
 
+TEST(FuzzReplay, ObjCorpusAndRegressions) {
+    EXPECT_GT(ReplayFolder("corpus", "obj", NCL::Fuzz::ObjTarget), 0);
+    ReplayFolder("regressions", "obj", NCL::Fuzz::ObjTarget);
+}
+
 TEST(FuzzReplay, EmptyInputIsHarmless) {
     const std::uint8_t none = 0;
     EXPECT_EQ(NCL::Fuzz::ScriptTarget(&none, 0), 0);
     EXPECT_EQ(NCL::Fuzz::ImageTarget(&none, 0), 0);
     EXPECT_EQ(NCL::Fuzz::JsonTarget(&none, 0), 0);
+    EXPECT_EQ(NCL::Fuzz::ObjTarget(&none, 0), 0);
 }

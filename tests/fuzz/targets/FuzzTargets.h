@@ -19,6 +19,9 @@ namespace NCL::Fuzz {
     // the bytes (names with any bytes, floats with any bit pattern, NaN and infinities included)
     // are written as the demo writes them and must re-parse with nlohmann::json.
     int JsonTarget(const std::uint8_t* data, std::size_t size);
+    // The OBJ mesh loader: LoadOBJFromText on the bytes; a failure must name the file and leave
+    // no mesh, a success must give a mesh whose indices are all in range and that a ray can test.
+    int ObjTarget(const std::uint8_t* data, std::size_t size);
 
     constexpr long long MaxRunFrames = 200000;
 }
