@@ -15,7 +15,7 @@ set(NCL_ROBUSTNESS_CASES
     UnknownCommand UnknownKey WrongArgCount NotANumber NaNAndInfinity BeyondFloat NegativeFrames
     HugeFrames MouseOutside WindowNotFirst Window0x0 WindowHuge EmptyScript BinaryScript
     TenMegabyteLine MissingScript ScriptIsFolder UnreadableScript ScreenshotAbsolute ScreenshotDotDot
-    NoGLBackend BadGLEnvironment AssetsMissing ShaderMissing ShaderBroken ShaderBinary TextureMissing
+    NoGLBackend BadGLEnvironment AssetsMissing ShaderMissing ShaderBroken ShaderBinary TextureMissing MeshMissing MeshBroken
     TextureCorrupt TextureNotPNG
     OutUnderRegularFile OutIsRegularFile DiskFull OutputUnwritable DumpSceneDevFull DumpSceneNoFolder
     KilledRunLeavesCompleteFiles LongRunFlatMemory DefaultDemoRun)

@@ -142,6 +142,13 @@ case "$case_name" in
     TextureNotPNG)
         copy_assets && printf 'BM this is no png' >assets/Textures/checkerboard.png
         run 3 "assets/Textures/checkerboard.png: image decode:" script.txt --out out --assets assets ;;
+    MeshMissing)
+        copy_assets && rm assets/Meshes/torus.obj
+        run 3 "assets/Meshes/torus.obj: cannot read: No such file or directory" script.txt --out out --assets assets
+        [ ! -e out/events.jsonl ] || fail "an event log was started" ;;
+    MeshBroken)
+        copy_assets && printf 'v 0 0 0\nf 1 2 9\n' >assets/Meshes/torus.obj
+        run 3 "assets/Meshes/torus.obj: " script.txt --out out --assets assets ;;
 
     # --- 4: I/O failure ---
     OutUnderRegularFile)
