@@ -12,6 +12,7 @@ if(TARGET CSC8503Demo)
 endif()
 ncl_add_test_area(GameTests
     BackendConsistencyTests.cpp
+    GoldenCompareTests.cpp
     GoldenImageTests.cpp
     MeshGenerationTests.cpp
     PickMapTests.cpp

@@ -1,10 +1,13 @@
 #pragma once
-// Golden-image comparison for pictures that come out of the demo as PNG files, by the scheme of
-// GoldenImageTests.cpp: pass on an exact hash match of the decoded RGBA; otherwise when at most
-// 0.05% of pixels differ by more than 2 in any channel (same driver: Mesa llvmpipe). On another
-// driver the comparison is skipped. On failure actual, expected and diff PNGs are written under
-// NCL_TEST_OUTPUT_DIR/golden-failures and their paths printed. NCL_UPDATE_GOLDENS=1 rewrites the
-// golden instead of comparing.
+// Golden-image comparison, for the renderer's fixed scenes and the demo's pictures alike. Pass on
+// an exact hash match of the decoded RGBA; otherwise by the tolerance of the driver that drew it:
+//  - Mesa llvmpipe (the goldens' driver): at most 0.05% of pixels differ by more than 2 in any
+//    channel;
+//  - any other driver (a GPU): at most 2% of pixels differ by more than 32. Rasterisation rules,
+//    MSAA sample positions and shadow-map filtering differ between drivers along edges and
+//    shadow borders; a wrong colour, object, ray or text line changes far more than 2%.
+// On failure actual, expected and diff PNGs are written under NCL_TEST_OUTPUT_DIR/golden-failures
+// and their paths printed. NCL_UPDATE_GOLDENS=1 rewrites the golden instead of comparing.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,8 +22,16 @@
 #include "PNGWriter.h"
 
 namespace GoldenCompare {
-    constexpr double MaxDifferingFraction = 0.0005;  // 0.05% of pixels
-    constexpr int ChannelTolerance = 2;
+    struct Tolerance {
+        double maxDifferingFraction;
+        int channelTolerance;
+    };
+    constexpr Tolerance SameDriver{0.0005, 2};   // llvmpipe, as the goldens were made
+    constexpr Tolerance OtherDriver{0.02, 32};
+
+    inline Tolerance ToleranceFor(const std::string& glRenderer) {
+        return glRenderer.find("llvmpipe") != std::string::npos ? SameDriver : OtherDriver;
+    }
 
     inline std::uint64_t Hash(const NCL::Rendering::Image& image) {  // FNV-1a 64 over size and pixels
         std::uint64_t h = 1469598103934665603ull;
@@ -46,7 +57,7 @@ namespace GoldenCompare {
     }
 
     // Compares `actual` with tests/golden/<name>.png. `glRenderer` is the GL_RENDERER string of
-    // the context that drew it (goldens are compared only on llvmpipe).
+    // the context that drew it, which picks the tolerance.
     inline void ExpectMatchesGolden(const std::string& glRenderer, const NCL::Rendering::Image& actual,
                                     const std::string& name) {
         using namespace NCL::Rendering;
@@ -61,9 +72,8 @@ namespace GoldenCompare {
             std::printf("updated %s\n", golden.c_str());
             return;
         }
-        if (glRenderer.find("llvmpipe") == std::string::npos) {
-            GTEST_SKIP() << "goldens are made on llvmpipe; this driver is " << glRenderer;
-        }
+        const Tolerance tolerance = ToleranceFor(glRenderer);
+        const int ChannelTolerance = tolerance.channelTolerance;
         const std::filesystem::path failures = std::filesystem::path(NCL_TEST_OUTPUT_DIR) / "golden-failures";
         const auto actualPath = failures / (name + ".actual.png");
         const auto expectedPath = failures / (name + ".expected.png");
@@ -98,7 +108,7 @@ namespace GoldenCompare {
             }
         }
         const double fraction = sameSize ? static_cast<double>(differing) / (actual.width * actual.height) : 1.0;
-        if (sameSize && fraction <= MaxDifferingFraction) {
+        if (sameSize && fraction <= tolerance.maxDifferingFraction) {
             return;
         }
         WriteOrReport(actualPath, actual);
@@ -107,7 +117,8 @@ namespace GoldenCompare {
         ADD_FAILURE() << name << ": "
                       << (sameSize ? std::to_string(differing) + " pixels differ by more than " +
                                          std::to_string(ChannelTolerance) + " (" + std::to_string(fraction * 100.0) +
-                                         "%, allowed 0.05%)"
+                                         "%, allowed " + std::to_string(tolerance.maxDifferingFraction * 100.0) +
+                                         "% on " + glRenderer + ")"
                                    : std::string("size differs"))
                       << "\n  actual:   " << actualPath.string() << "\n  expected: " << expectedPath.string()
                       << "\n  diff:     " << diffPath.string() << "\n  (NCL_UPDATE_GOLDENS=1 regenerates the goldens)";
