@@ -11,17 +11,21 @@ namespace {
     constexpr float Inf = std::numeric_limits<float>::infinity();
     constexpr int Bins = 16;
     // Past this depth splits are medians, so the depth stays below BVH4::Traverse's stack bound
-    // (3 entries per level, 64 levels): SAH levels plus log4(2^32) median levels.
+    // (NodeWidth - 1 entries per level, 80 levels): 40 SAH levels plus at most 32 median levels,
+    // each of which at least halves a range (a node's first split halves its whole range).
     constexpr int MaxSAHDepth = 40;
 
     uint32_t Blocks(uint32_t n) { return (n + BVH4::LeafSize - 1) / BVH4::LeafSize; }
 
-    // A primitive during the build: its centroid, input index and box, moved as the ranges are
-    // partitioned so that every pass reads memory in order.
-    struct PrimRef {
+    // A primitive during the build: its centroid, input index and box (lane 3 unused), moved as
+    // the ranges are partitioned so that every pass reads memory in order. 16-byte rows, so that
+    // the binning grows its boxes four lanes at a time.
+    struct alignas(16) PrimRef {
         float c[3];
         uint32_t id;
-        BVHBox box;
+        float lo[4];
+        float hi[4];
+        BVHBox Box() const { return {{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}}; }
     };
 }
 
@@ -92,12 +96,33 @@ void BVH4::Clear() {
 }
 
 namespace {
-    BVHBox BoundsOf(const PrimRef* prims, uint32_t count) {
-        BVHBox b = BVHBox::Empty();
-        for (uint32_t i = 0; i < count; ++i) {
-            b.Grow(prims[i].box);
+    using BVHDetail::F4;
+
+    struct Box4 {
+        F4 lo = BVHDetail::Splat(Inf);
+        F4 hi = BVHDetail::Splat(-Inf);
+        void Grow(const PrimRef& p) {
+            lo = BVHDetail::Min(lo, BVHDetail::Load(p.lo));
+            hi = BVHDetail::Max(hi, BVHDetail::Load(p.hi));
         }
-        return b;
+        void Grow(const Box4& b) {
+            lo = BVHDetail::Min(lo, b.lo);
+            hi = BVHDetail::Max(hi, b.hi);
+        }
+        BVHBox Box() const {
+            alignas(16) float l[4], h[4];
+            BVHDetail::Store(l, lo);
+            BVHDetail::Store(h, hi);
+            return {{l[0], l[1], l[2]}, {h[0], h[1], h[2]}};
+        }
+    };
+
+    BVHBox BoundsOf(const PrimRef* prims, uint32_t count) {
+        Box4 b;
+        for (uint32_t i = 0; i < count; ++i) {
+            b.Grow(prims[i]);
+        }
+        return b.Box();
     }
 
     // Splits idx[0..count) into two non-empty parts; returns the size of the first. Binned SAH on
@@ -135,15 +160,12 @@ namespace {
             return medianSplit();
         }
 
-        BVHBox binBox[3][Bins];
+        Box4 binBox[3][Bins];
         uint32_t binCount[3][Bins] = {};
         float scale[3];
         for (int a = 0; a < 3; ++a) {
             const float extent = cmax[a] - cmin[a];
             scale[a] = extent > 0.0f ? static_cast<float>(Bins) * (1.0f - 1e-6f) / extent : 0.0f;
-            for (int b = 0; b < Bins; ++b) {
-                binBox[a][b] = BVHBox::Empty();
-            }
         }
         auto binOf = [&](const PrimRef& c, int a) {
             const int b = static_cast<int>((c.c[a] - cmin[a]) * scale[a]);
@@ -151,11 +173,12 @@ namespace {
         };
         for (uint32_t i = 0; i < count; ++i) {
             const PrimRef& c = idx[i];
-            const BVHBox& box = c.box;
+            const F4 lo = BVHDetail::Load(c.lo), hi = BVHDetail::Load(c.hi);
             for (int a = 0; a < 3; ++a) {
                 const int b = binOf(c, a);
                 binCount[a][b]++;
-                binBox[a][b].Grow(box);
+                binBox[a][b].lo = BVHDetail::Min(binBox[a][b].lo, lo);
+                binBox[a][b].hi = BVHDetail::Max(binBox[a][b].hi, hi);
             }
         }
         float bestCost = Inf;
@@ -166,15 +189,15 @@ namespace {
             }
             float rightArea[Bins];
             uint32_t rightCount[Bins];
-            BVHBox acc = BVHBox::Empty();
+            Box4 acc;
             uint32_t n = 0;
             for (int b = Bins - 1; b > 0; --b) {
                 acc.Grow(binBox[a][b]);
                 n += binCount[a][b];
-                rightArea[b] = acc.HalfArea();
+                rightArea[b] = acc.Box().HalfArea();
                 rightCount[b] = n;
             }
-            acc = BVHBox::Empty();
+            acc = Box4{};
             n = 0;
             for (int b = 0; b < Bins - 1; ++b) {
                 acc.Grow(binBox[a][b]);
@@ -184,7 +207,7 @@ namespace {
                 }
                 // Counted in leaf blocks, as Embree's block SAH: a split that leaves a part of
                 // 5 primitives costs two blocks, so splits fall at multiples of the leaf size.
-                const float cost = acc.HalfArea() * static_cast<float>(Blocks(n)) +
+                const float cost = acc.Box().HalfArea() * static_cast<float>(Blocks(n)) +
                                    rightArea[b + 1] * static_cast<float>(Blocks(rightCount[b + 1]));
                 if (cost < bestCost) {
                     bestCost = cost;
@@ -202,11 +225,12 @@ namespace {
             return medianSplit();
         }
         // The bins hold the exact boxes of their primitives, so the parts' bounds are their unions.
-        leftBox = BVHBox::Empty();
-        rightBox = BVHBox::Empty();
+        Box4 l, r;
         for (int b = 0; b < Bins; ++b) {
-            (b < bestSplit ? leftBox : rightBox).Grow(binBox[bestAxis][b]);
+            (b < bestSplit ? l : r).Grow(binBox[bestAxis][b]);
         }
+        leftBox = l.Box();
+        rightBox = r.Box();
         return left;
     }
 }
@@ -224,7 +248,7 @@ int32_t BVH4::BuildLeaf(BuildState& s, uint32_t begin, uint32_t end, uint32_t pa
     for (uint32_t i = 0; i < 4; ++i) {
         if (i < count) {
             const uint32_t p = s.prims[begin + i].id;
-            const BVHBox& b = s.prims[begin + i].box;
+            const BVHBox b = s.prims[begin + i].Box();
             for (int a = 0; a < 3; ++a) {
                 leaf.bounds[a][i] = b.min[a];
                 leaf.bounds[a + 3][i] = b.max[a];
@@ -241,13 +265,13 @@ int32_t BVH4::BuildLeaf(BuildState& s, uint32_t begin, uint32_t end, uint32_t pa
 
 int32_t BVH4::BuildNode(BuildState& s, uint32_t begin, uint32_t end, const BVHBox& bounds, uint32_t parentCode,
                         int depth) {
-    Range ch[4];
+    Range ch[NodeWidth];
     int n = 1;
     ch[0].begin = begin;
     ch[0].end = end;
     ch[0].bounds = bounds;
     ch[0].area = ch[0].bounds.HalfArea();
-    while (n < 4) {
+    while (n < static_cast<int>(NodeWidth)) {
         int pick = -1;
         for (int i = 0; i < n; ++i) {
             if (ch[i].Count() > LeafSize && (pick < 0 || ch[i].area > ch[pick].area)) {
@@ -273,8 +297,10 @@ int32_t BVH4::BuildNode(BuildState& s, uint32_t begin, uint32_t end, const BVHBo
     {
         Node& node = nodes.back();
         node.parent = parentCode;
-        node.pad[0] = node.pad[1] = node.pad[2] = 0;
-        for (int i = 0; i < 4; ++i) {
+        for (uint32_t& p : node.pad) {
+            p = 0;
+        }
+        for (int i = 0; i < static_cast<int>(NodeWidth); ++i) {
             const BVHBox b = i < n ? ch[i].bounds : BVHBox::Empty();
             for (int a = 0; a < 3; ++a) {
                 node.bounds[a][i] = b.min[a];
@@ -284,7 +310,7 @@ int32_t BVH4::BuildNode(BuildState& s, uint32_t begin, uint32_t end, const BVHBo
         }
     }
     for (int i = 0; i < n; ++i) {
-        const uint32_t code = nodeIndex << 2 | static_cast<uint32_t>(i);
+        const uint32_t code = nodeIndex << 3 | static_cast<uint32_t>(i);
         const int32_t c = ch[i].Count() <= LeafSize ? BuildLeaf(s, ch[i].begin, ch[i].end, code)
                                                     : BuildNode(s, ch[i].begin, ch[i].end, ch[i].bounds, code, depth + 1);
         nodes[nodeIndex].child[i] = c;
@@ -308,7 +334,11 @@ void BVH4::Build(std::span<const BVHBox> boxes, std::vector<uint32_t>& order) {
             s.prims[i].c[a] = b.IsEmpty() ? 0.0f : 0.5f * b.min[a] + 0.5f * b.max[a];
         }
         s.prims[i].id = static_cast<uint32_t>(i);
-        s.prims[i].box = b;
+        for (int a = 0; a < 3; ++a) {
+            s.prims[i].lo[a] = b.min[a];
+            s.prims[i].hi[a] = b.max[a];
+        }
+        s.prims[i].lo[3] = s.prims[i].hi[3] = 0.0f;
     }
     nodes.reserve(boxes.size() / 5 + 4);
     leaves.reserve(boxes.size() / 2 + 4);
@@ -338,7 +368,7 @@ BVHBox BVH4::LeafUnion(uint32_t leaf) const {
 BVHBox BVH4::NodeUnion(uint32_t node) const {
     BVHBox b = BVHBox::Empty();
     const Node& n = nodes[node];
-    for (int i = 0; i < 4; ++i) {
+    for (uint32_t i = 0; i < NodeWidth; ++i) {
         for (int a = 0; a < 3; ++a) {
             b.min[a] = std::min(b.min[a], n.bounds[a][i]);
             b.max[a] = std::max(b.max[a], n.bounds[a + 3][i]);
@@ -348,8 +378,8 @@ BVHBox BVH4::NodeUnion(uint32_t node) const {
 }
 
 void BVH4::SetLane(uint32_t code, const BVHBox& b) {
-    Node& n = nodes[code >> 2];
-    const uint32_t lane = code & 3;
+    Node& n = nodes[code >> 3];
+    const uint32_t lane = code & 7;
     for (int a = 0; a < 3; ++a) {
         n.bounds[a][lane] = b.min[a];
         n.bounds[a + 3][lane] = b.max[a];
@@ -357,8 +387,8 @@ void BVH4::SetLane(uint32_t code, const BVHBox& b) {
 }
 
 BVHBox BVH4::GetLane(uint32_t code) const {
-    const Node& n = nodes[code >> 2];
-    const uint32_t lane = code & 3;
+    const Node& n = nodes[code >> 3];
+    const uint32_t lane = code & 7;
     BVHBox b;
     for (int a = 0; a < 3; ++a) {
         b.min[a] = n.bounds[a][lane];
@@ -403,7 +433,7 @@ void BVH4::Refit() {
                     break;  // everything above already bounds this subtree exactly
                 }
                 SetLane(code, b);
-                const uint32_t node = code >> 2;
+                const uint32_t node = code >> 3;
                 b = NodeUnion(node);
                 code = nodes[node].parent;
             }
@@ -425,7 +455,7 @@ float BVH4::SAHCost() const {
     }
     double cost = 0.0;
     for (const Node& n : nodes) {
-        for (uint32_t i = 0; i < 4; ++i) {
+        for (uint32_t i = 0; i < NodeWidth; ++i) {
             BVHBox b;
             for (int a = 0; a < 3; ++a) {
                 b.min[a] = n.bounds[a][i];

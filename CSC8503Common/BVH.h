@@ -1,20 +1,26 @@
 #pragma once
-// A 4-wide bounding volume hierarchy over an array of axis-aligned boxes, for ray queries. It knows
+// A wide bounding volume hierarchy over an array of axis-aligned boxes, for ray queries. It knows
 // nothing of objects or shapes: the caller builds it over boxes (world objects, triangles of a
 // mesh), gets back the order in which the primitives were laid out, and traverses it with a
-// callback that tests one primitive.
+// callback that tests one primitive. (The class keeps its first name, BVH4, after the four
+// primitives of a leaf block; inner nodes are NodeWidth = 8 wide.)
 //
-// Layout: every node holds the boxes of its four children as structure-of-arrays floats, so one
-// slab test checks all four with SSE (Wald et al., "Getting Rid of Packets", 2008; Embree's BVH4).
-// A leaf is a block of up to four primitive boxes in the same layout, so its primitives are box-
-// tested four at a time before the callback runs. Empty lanes hold an empty box (+inf, -inf) and
-// are never hit. Nodes are stored in depth-first pre-order (a parent before its children).
+// Layout: every inner node holds the boxes of its eight children as structure-of-arrays floats
+// (256 bytes, four cache lines), slab-tested four at a time with SSE (Wald et al., "Getting Rid of
+// Packets", 2008; Embree's BVH8 on 4-wide SIMD). Eight children rather than four make the tree
+// about a third shallower, and a ray's cost is dominated by the chain of dependent node loads
+// down it. A leaf is a block of up to four primitive boxes in the same layout, so its primitives
+// are box-tested four at a time before the callback runs. Empty lanes hold an empty box (+inf,
+// -inf) and are never hit. Nodes are stored in depth-first pre-order (a parent before its
+// children). A child's lines are prefetched as soon as the ray passes its box in the parent, and
+// the caller is told which primitive slots a passed leaf holds (Traverse's `pre`), so that it can
+// start loading their data too.
 //
 // Build: top-down binned SAH (Wald, "On fast Construction of SAH-based Bounding Volume
-// Hierarchies", 2007), 16 bins per axis over the primitive centroids; each node is made 4-wide by
-// splitting its largest child until it has four (Embree's approach). Ranges of at most LeafSize
-// primitives become leaves. Degenerate ranges (all centroids equal) and very deep recursions fall
-// back to a median split.
+// Hierarchies", 2007), 16 bins per axis over the primitive centroids, bin boxes grown four lanes
+// at a time; each node is made NodeWidth-wide by splitting its largest child until it has
+// NodeWidth (Embree's approach). Ranges of at most LeafSize primitives become leaves. Degenerate
+// ranges (all centroids equal) and very deep recursions fall back to a median split.
 //
 // Conservativeness: a ray passes a box when the box, grown by the ray's `margin` on every side,
 // overlaps the segment [0, tmax] of the ray as computed in floating point with the far distances
@@ -63,15 +69,17 @@ namespace NCL::CSC8503 {
     class BVH4 {
     public:
         static constexpr uint32_t LeafSize = 4;
+        static constexpr uint32_t NodeWidth = 8;  // children per inner node, tested 4 at a time
         static constexpr uint32_t NoPrimitive = 0xFFFFFFFFu;
 
         struct alignas(64) Node {
-            float bounds[6][4];  // [min x, min y, min z, max x, max y, max z][child]
+            float bounds[6][NodeWidth];  // [min x, min y, min z, max x, max y, max z][child]
             // >= 0: an inner node; < 0: ~(leafIndex << 3 | count), count 0 for an empty lane.
-            int32_t child[4];
-            uint32_t parent;  // (parent node << 2 | lane), NoPrimitive for the root
-            uint32_t pad[3];
+            int32_t child[NodeWidth];
+            uint32_t parent;  // (parent node << 3 | lane), NoPrimitive for the root
+            uint32_t pad[7];
         };
+        static_assert(NodeWidth % 4 == 0 && NodeWidth <= 8, "lanes are tested four at a time; lane codes hold 3 bits");
         struct alignas(32) Leaf {
             float bounds[6][4];  // the primitives' boxes, as Node::bounds
         };
@@ -108,7 +116,14 @@ namespace NCL::CSC8503 {
         // still visited) and returns true to stop the traversal (any hit). Returns true when
         // stopped. Visiting order among boxes with the same entry distance is unspecified.
         template <class Fn>
-        bool Traverse(const BVHRay& ray, float& tmax, Fn&& fn) const;
+        bool Traverse(const BVHRay& ray, float& tmax, Fn&& fn) const {
+            return Traverse(ray, tmax, fn, [](uint32_t, uint32_t) {});
+        }
+        // As above; pre(uint32_t firstSlot, uint32_t count) is called for a leaf block's slots as
+        // soon as the ray passes the block's box in its parent (before the block is tested), so
+        // that the caller can start loading the slots' data.
+        template <class Fn, class Pre>
+        bool Traverse(const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre) const;
 
     private:
         struct BuildState;
@@ -122,6 +137,11 @@ namespace NCL::CSC8503 {
                                      : reinterpret_cast<const char*>(&leaves[(~static_cast<uint32_t>(ref)) >> 3]);
             _mm_prefetch(p, _MM_HINT_T0);
             _mm_prefetch(p + 64, _MM_HINT_T0);
+            if (ref >= 0) {
+                for (size_t line = 2; line * 64 < sizeof(Node); ++line) {
+                    _mm_prefetch(p + 64 * line, _MM_HINT_T0);
+                }
+            }
 #else
             (void)ref;
 #endif
@@ -133,7 +153,7 @@ namespace NCL::CSC8503 {
 
         std::vector<Node> nodes;
         std::vector<Leaf> leaves;
-        std::vector<uint32_t> leafParent;  // (node << 2 | lane) of each leaf
+        std::vector<uint32_t> leafParent;  // (node << 3 | lane) of each leaf
         std::vector<uint8_t> leafDirty;
         std::vector<uint32_t> dirtyLeaves;
         float builtCost = 0.0f;
@@ -198,14 +218,15 @@ namespace NCL::CSC8503 {
                 }
             }
             // Slab test of four boxes against [0, tmax]: bit i set when box i is passed; its entry
-            // distance in tNear[i].
-            int Test(const float (&b)[6][4], float tmax, float* tNear) const {
-                const F4 n0 = Mul(Sub(Load(b[nr[0]]), on[0]), in[0]);
-                const F4 n1 = Mul(Sub(Load(b[nr[1]]), on[1]), in[1]);
-                const F4 n2 = Mul(Sub(Load(b[nr[2]]), on[2]), in[2]);
-                const F4 f0 = Mul(Sub(Load(b[fr[0]]), of[0]), inf[0]);
-                const F4 f1 = Mul(Sub(Load(b[fr[1]]), of[1]), inf[1]);
-                const F4 f2 = Mul(Sub(Load(b[fr[2]]), of[2]), inf[2]);
+            // distance in tNear[i] (16-byte aligned rows).
+            // Rows of `b` are `stride` floats apart.
+            int Test(const float* b, size_t stride, float tmax, float* tNear) const {
+                const F4 n0 = Mul(Sub(Load(b + nr[0] * stride), on[0]), in[0]);
+                const F4 n1 = Mul(Sub(Load(b + nr[1] * stride), on[1]), in[1]);
+                const F4 n2 = Mul(Sub(Load(b + nr[2] * stride), on[2]), in[2]);
+                const F4 f0 = Mul(Sub(Load(b + fr[0] * stride), of[0]), inf[0]);
+                const F4 f1 = Mul(Sub(Load(b + fr[1] * stride), of[1]), inf[1]);
+                const F4 f2 = Mul(Sub(Load(b + fr[2] * stride), of[2]), inf[2]);
                 const F4 tn = Max(n0, Max(n1, Max(n2, Splat(0.0f))));
                 const F4 tf = Min(f0, Min(f1, Min(f2, Splat(tmax))));
                 Store(tNear, tn);
@@ -214,8 +235,8 @@ namespace NCL::CSC8503 {
         };
     }
 
-    template <class Fn>
-    bool BVH4::Traverse(const BVHRay& ray, float& tmax, Fn&& fn) const {
+    template <class Fn, class Pre>
+    bool BVH4::Traverse(const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre) const {
         if (nodes.empty()) {
             return false;
         }
@@ -223,25 +244,33 @@ namespace NCL::CSC8503 {
             int32_t ref;
             float t;
         };
-        // Depth is capped at build time (BVH.cpp MaxDepth); each level leaves at most 3 entries.
-        constexpr int StackSize = 3 * 64 + 8;
+        // Depth is capped at build time (BVH.cpp MaxDepth); each level leaves at most
+        // NodeWidth - 1 entries.
+        constexpr int StackSize = (NodeWidth - 1) * 80 + 8;
         Entry stack[StackSize];
         int sp = 0;
         const BVHDetail::RayLanes lanes(ray);
-        alignas(16) float tn[4];
+        alignas(16) float tn[NodeWidth];
         int32_t ref = 0;
         for (;;) {
             if (ref >= 0) {
                 const Node& node = nodes[static_cast<uint32_t>(ref)];
-                const int mask = lanes.Test(node.bounds, tmax, tn);
+                int mask = 0;
+                for (uint32_t h = 0; h < NodeWidth; h += 4) {
+                    mask |= lanes.Test(&node.bounds[0][h], NodeWidth, tmax, tn + h) << h;
+                }
                 if (mask != 0) {
-                    // Near child first: gather the passed lanes, sort by entry (at most 4), push the
-                    // farther ones farthest first and descend into the nearest.
-                    Entry hit[4];
+                    // Near child first: gather the passed lanes, sort by entry, push the farther
+                    // ones farthest first and descend into the nearest.
+                    Entry hit[NodeWidth];
                     int count = 0;
-                    for (int i = 0; i < 4; ++i) {
+                    for (uint32_t i = 0; i < NodeWidth; ++i) {
                         if (mask & (1 << i)) {
                             Prefetch(node.child[i]);
+                            if (node.child[i] < 0) {
+                                const uint32_t code = ~static_cast<uint32_t>(node.child[i]);
+                                pre((code >> 3) * 4, code & 7u);
+                            }
                             Entry e{node.child[i], tn[i]};
                             int j = count++;
                             while (j > 0 && hit[j - 1].t < e.t) {  // descending
@@ -260,7 +289,7 @@ namespace NCL::CSC8503 {
             } else {
                 const uint32_t code = ~static_cast<uint32_t>(ref);
                 const uint32_t leaf = code >> 3;
-                const int mask = lanes.Test(leaves[leaf].bounds, tmax, tn);
+                const int mask = lanes.Test(&leaves[leaf].bounds[0][0], 4, tmax, tn);
                 for (int i = 0; i < 4; ++i) {
                     if ((mask & (1 << i)) && tn[i] <= tmax) {
                         if (fn(leaf * 4 + static_cast<uint32_t>(i), tmax)) {

@@ -22,6 +22,7 @@
 #include "Camera.h"
 #include "Maths/Matrix4.h"
 #include "Maths/Plane.h"
+#include "Maths/Quaternion.h"
 #include "Maths/Vector2.h"
 #include "Ray.h"
 
@@ -41,6 +42,7 @@ namespace NCL::CSC8503 {
     namespace CollisionDetection {
         using Maths::Matrix4;
         using Maths::Plane;
+        using Maths::Quaternion;
         using Maths::Vector2;
         using Maths::Vector3;
 
@@ -96,6 +98,19 @@ namespace NCL::CSC8503 {
         // The tutorial's entry point: tests the object's volume at its transform (an object without
         // a volume never hits) and, on a hit, also sets collision.node = &object.
         bool RayIntersection(const Ray& r, GameObject& object, RayCollision& collision, bool hitFromInside = false);
+
+        // ---- Tier 2 on plain numbers: the shape tests above with the volume's values passed in
+        // (the Transform forms forward to these, so both give bit-identical results). A world
+        // acceleration structure that keeps copies of those values calls them without touching
+        // the object. Contracts as the Transform forms.
+
+        // Sphere of `radius` (>= 0) centred at `spherePos` (world).
+        bool RaySphereIntersection(const Ray& r, const Vector3& spherePos, float radius, RayCollision& collision,
+                                   bool hitFromInside = false);
+        // Box of half dimensions `halfDims` (>= 0) centred at `boxPos` (world), rotated by the unit
+        // quaternion `orientation`.
+        bool RayOBBIntersection(const Ray& r, const Vector3& boxPos, const Quaternion& orientation,
+                                const Vector3& halfDims, RayCollision& collision, bool hitFromInside = false);
 
         // ---- Rays from matrices and the mouse -------------------------------------------------
 

@@ -14,4 +14,10 @@ void GameObject::NotifyBoundsChanged() {
     }
 }
 
+void GameObject::NotifyFiltersChanged() {
+    if (accelOwner) {
+        accelOwner->RefreshFilters(*this);
+    }
+}
+
 GameObject::~GameObject() = default;

@@ -16,8 +16,8 @@ namespace NCL::CSC8503 {
     //
     // Changes that can move the object's world bounds (the Transform's setters and assignment,
     // SetBoundingVolume) tell the world it is in, which refits its ray acceleration structure
-    // before the next query. The active flag and the layer are read at query time and need no
-    // notice.
+    // before the next query. Changes of the values the queries filter on (SetActive, SetLayer,
+    // SetWorldID) tell it too, and it updates its copies of them at once.
     class GameObject : private TransformListener {
     public:
         explicit GameObject(std::string name = "");
@@ -46,11 +46,17 @@ namespace NCL::CSC8503 {
 
         // Inactive objects are skipped by every query (and by the renderer).
         bool IsActive() const { return isActive; }
-        void SetActive(bool active) { isActive = active; }
+        void SetActive(bool active) {
+            isActive = active;
+            NotifyFiltersChanged();
+        }
 
         // Layer index in [0, 31] (Layers.h); out-of-range values are clamped into it.
         int GetLayer() const { return layer; }
-        void SetLayer(int l) { layer = l < 0 ? 0 : (l >= MaxLayers ? MaxLayers - 1 : l); }
+        void SetLayer(int l) {
+            layer = l < 0 ? 0 : (l >= MaxLayers ? MaxLayers - 1 : l);
+            NotifyFiltersChanged();
+        }
 
         // RGBA in [0, 1], used by the renderer. Default white.
         const Maths::Vector4& GetColour() const { return colour; }
@@ -59,11 +65,16 @@ namespace NCL::CSC8503 {
         // The ID given by GameWorld::AddGameObject (unique in that world, increasing with each
         // addition, never reused); -1 while the object is in no world.
         int GetWorldID() const { return worldID; }
-        void SetWorldID(int id) { worldID = id; }
+        void SetWorldID(int id) {
+            worldID = id;
+            NotifyFiltersChanged();
+        }
 
     protected:
         // Tells the world's acceleration structure (if any) that the bounds may have changed.
         void NotifyBoundsChanged();
+        // Tells it that the active flag, the layer or the world ID changed.
+        void NotifyFiltersChanged();
 
         Transform transform;
         std::unique_ptr<CollisionVolume> boundingVolume;

@@ -47,22 +47,20 @@ namespace {
         Vector3 origin;
         Vector3 direction;
 
-        LocalRay(const Ray& r, const Transform& t) : toWorld(t.GetWorldOrientation()) {
-            const Matrix3 toLocal(t.GetWorldOrientation().Conjugate());
-            origin = toLocal * (r.GetPosition() - t.GetWorldPosition());
+        LocalRay(const Ray& r, const Vector3& position, const Quaternion& orientation) : toWorld(orientation) {
+            const Matrix3 toLocal(orientation.Conjugate());
+            origin = toLocal * (r.GetPosition() - position);
             direction = (toLocal * r.GetDirection()).Normalised();
         }
+        LocalRay(const Ray& r, const Transform& t) : LocalRay(r, t.GetWorldPosition(), t.GetWorldOrientation()) {}
     };
 }
 
-bool CollisionDetection::RaySphereIntersection(const Ray& r, const Transform& worldTransform,
-                                               const SphereVolume& volume, RayCollision& collision,
-                                               bool hitFromInside) {
+bool CollisionDetection::RaySphereIntersection(const Ray& r, const Vector3& spherePos, float radius,
+                                               RayCollision& collision, bool hitFromInside) {
     if (!r.IsValid()) {
         return false;
     }
-    const Vector3 spherePos = worldTransform.GetWorldPosition();
-    const float radius = volume.GetRadius();
     const Vector3 f = r.GetPosition() - spherePos;
     if (Vector3::Dot(f, f) < radius * radius) {
         return hitFromInside && RayHitRecord::RecordInside(collision, r);
@@ -75,6 +73,12 @@ bool CollisionDetection::RaySphereIntersection(const Ray& r, const Transform& wo
     return RayHitRecord::Record(collision, t, r.PointAt(t), normal);
 }
 
+bool CollisionDetection::RaySphereIntersection(const Ray& r, const Transform& worldTransform,
+                                               const SphereVolume& volume, RayCollision& collision,
+                                               bool hitFromInside) {
+    return RaySphereIntersection(r, worldTransform.GetWorldPosition(), volume.GetRadius(), collision, hitFromInside);
+}
+
 bool CollisionDetection::RayAABBIntersection(const Ray& r, const Transform& worldTransform,
                                              const AABBVolume& volume, RayCollision& collision,
                                              bool hitFromInside) {
@@ -82,24 +86,28 @@ bool CollisionDetection::RayAABBIntersection(const Ray& r, const Transform& worl
                               hitFromInside);
 }
 
-bool CollisionDetection::RayOBBIntersection(const Ray& r, const Transform& worldTransform,
-                                            const OBBVolume& volume, RayCollision& collision,
-                                            bool hitFromInside) {
+bool CollisionDetection::RayOBBIntersection(const Ray& r, const Vector3& boxPos, const Quaternion& orientation,
+                                            const Vector3& halfDims, RayCollision& collision, bool hitFromInside) {
     if (!r.IsValid()) {
         return false;
     }
-    const LocalRay local(r, worldTransform);
+    const LocalRay local(r, boxPos, orientation);
     RayCollision localHit;
     localHit.rayDistance = collision.rayDistance;
-    if (!RayBoxIntersection(Ray(local.origin, local.direction), Vector3(), volume.GetHalfDimensions(), localHit,
-                            hitFromInside)) {
+    if (!RayBoxIntersection(Ray(local.origin, local.direction), Vector3(), halfDims, localHit, hitFromInside)) {
         return false;
     }
     const Vector3 normal = localHit.rayDistance == 0.0f && localHit.normal == -local.direction
                                ? -r.GetDirection()  // the inside rule, exactly in world space
                                : local.toWorld * localHit.normal;
-    return RayHitRecord::Record(collision, localHit.rayDistance,
-                                local.toWorld * localHit.collidedAt + worldTransform.GetWorldPosition(), normal);
+    return RayHitRecord::Record(collision, localHit.rayDistance, local.toWorld * localHit.collidedAt + boxPos, normal);
+}
+
+bool CollisionDetection::RayOBBIntersection(const Ray& r, const Transform& worldTransform,
+                                            const OBBVolume& volume, RayCollision& collision,
+                                            bool hitFromInside) {
+    return RayOBBIntersection(r, worldTransform.GetWorldPosition(), worldTransform.GetWorldOrientation(),
+                              volume.GetHalfDimensions(), collision, hitFromInside);
 }
 
 bool CollisionDetection::RayCapsuleIntersection(const Ray& r, const Transform& worldTransform,

@@ -129,9 +129,9 @@ bool WorldBVH::PassesFilters(const GameObject& o, const RaycastSettings& setting
 }
 
 WorldBVH::~WorldBVH() {
-    for (GameObject* o : mainSlots) {
-        if (o) {
-            o->accelOwner = nullptr;
+    for (const SlotShape& s : mainSlots) {
+        if (s.object) {
+            s.object->accelOwner = nullptr;
         }
     }
     for (GameObject* o : deltaSlots) {
@@ -168,13 +168,16 @@ void WorldBVH::PushAlways(GameObject& o) {
 void WorldBVH::Detach(GameObject& o) {
     switch (o.accelWhere) {
         case Main:
-            mainSlots[o.accelIndex] = nullptr;
+            mainSlots[o.accelIndex] = SlotShape{};
             mainTree.SetPrimitiveBox(o.accelIndex, BVHBox::Empty());
             --mainLive;
             ++mainRemoved;
             break;
         case Delta:
             deltaSlots[o.accelIndex] = nullptr;
+            if (o.accelIndex < deltaShapes.size()) {
+                deltaShapes[o.accelIndex] = SlotShape{};
+            }
             --deltaLive;
             deltaChanged = true;
             break;
@@ -223,6 +226,7 @@ void WorldBVH::Clear(std::span<const std::unique_ptr<GameObject>> objects) {
     deltaTree.Clear();
     mainSlots.clear();
     deltaSlots.clear();
+    deltaShapes.clear();
     always.clear();
     dirtyMain.clear();
     mainLive = mainRemoved = deltaLive = refitsSinceCheck = 0;
@@ -264,6 +268,10 @@ void WorldBVH::MarkDirty(GameObject& o) {
 void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects) {
     scratchBoxes.clear();
     scratchObjects.clear();
+    scratchShapes.clear();
+    scratchBoxes.reserve(objects.size());
+    scratchObjects.reserve(objects.size());
+    scratchShapes.reserve(objects.size());
     always.clear();
     for (const auto& p : objects) {
         GameObject& o = *p;
@@ -272,6 +280,7 @@ void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects)
             case BoundsKind::Finite:
                 scratchBoxes.push_back(box);
                 scratchObjects.push_back(&o);
+                scratchShapes.push_back(MakeShape(o));
                 break;
             case BoundsKind::Unbounded:
                 PushAlways(o);
@@ -282,18 +291,33 @@ void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects)
         }
     }
     mainTree.Build(scratchBoxes, scratchOrder);
-    mainSlots.assign(scratchOrder.size(), nullptr);
+    // The objects are read and written in input (world-ID, usually allocation) order, the copies
+    // permuted into slot order from the scratch array: no pass chases objects in slot order.
+    mainSlots.resize(scratchOrder.size());
+    scratchSlotOf.resize(scratchObjects.size());
     for (size_t s = 0; s < scratchOrder.size(); ++s) {
-        if (scratchOrder[s] != BVH4::NoPrimitive) {
-            GameObject* o = scratchObjects[scratchOrder[s]];
-            mainSlots[s] = o;
-            Place(*o, Main, static_cast<uint32_t>(s));
+        const uint32_t i = scratchOrder[s];
+        if (i != BVH4::NoPrimitive) {
+            mainSlots[s] = scratchShapes[i];
+            scratchSlotOf[i] = static_cast<uint32_t>(s);
+        } else {
+            mainSlots[s] = SlotShape{};
         }
     }
+    for (size_t i = 0; i < scratchObjects.size(); ++i) {
+        Place(*scratchObjects[i], Main, scratchSlotOf[i]);
+    }
     mainLive = scratchObjects.size();
+    // The scratch arrays are only needed again at the next rebuild.
+    std::vector<SlotShape>().swap(scratchShapes);
+    std::vector<uint32_t>().swap(scratchSlotOf);
+    std::vector<BVHBox>().swap(scratchBoxes);
+    std::vector<GameObject*>().swap(scratchObjects);
+    std::vector<uint32_t>().swap(scratchOrder);
     mainRemoved = 0;
     deltaTree.Clear();
-    deltaSlots.clear();
+    std::vector<GameObject*>().swap(deltaSlots);  // may have held every object added since the last build
+    deltaShapes.clear();
     deltaLive = 0;
     deltaChanged = false;
     dirtyMain.clear();
@@ -324,10 +348,12 @@ void WorldBVH::RebuildDelta() {
     }
     deltaTree.Build(scratchBoxes, scratchOrder);
     deltaSlots.assign(scratchOrder.size(), nullptr);
+    deltaShapes.assign(scratchOrder.size(), SlotShape{});
     for (size_t s = 0; s < scratchOrder.size(); ++s) {
         if (scratchOrder[s] != BVH4::NoPrimitive) {
             GameObject* o = scratchObjects[scratchOrder[s]];
             deltaSlots[s] = o;
+            deltaShapes[s] = MakeShape(*o);
             Place(*o, Delta, static_cast<uint32_t>(s));
         }
     }
@@ -337,7 +363,7 @@ void WorldBVH::RebuildDelta() {
 
 void WorldBVH::Update(std::span<const std::unique_ptr<GameObject>> objects) {
     for (const uint32_t slot : dirtyMain) {
-        GameObject* o = mainSlots[slot];
+        GameObject* o = mainSlots[slot].object;
         if (!o) {
             continue;  // removed since
         }
@@ -346,9 +372,11 @@ void WorldBVH::Update(std::span<const std::unique_ptr<GameObject>> objects) {
         switch (WorldBounds(*o, box)) {
             case BoundsKind::Finite:
                 mainTree.SetPrimitiveBox(slot, box);
+                mainSlots[slot] = MakeShape(*o);
                 break;
             case BoundsKind::Empty:
                 mainTree.SetPrimitiveBox(slot, BVHBox::Empty());  // stays, unhittable, until a rebuild
+                mainSlots[slot] = MakeShape(*o);
                 break;
             case BoundsKind::Unbounded:
                 Detach(*o);
@@ -378,21 +406,116 @@ void WorldBVH::Update(std::span<const std::unique_ptr<GameObject>> objects) {
 
 // ---- Queries ---------------------------------------------------------------------------------
 
+void WorldBVH::CopyFilters(const GameObject& o, SlotShape& s) {
+    s.filterBits = o.IsActive() ? LayerBit(o.GetLayer()) : 0u;
+    s.worldID = o.GetWorldID();
+}
+
+void WorldBVH::RefreshFilters(GameObject& o) {
+    if (o.accelWhere == Main) {
+        CopyFilters(o, mainSlots[o.accelIndex]);
+    } else if (o.accelWhere == Delta && o.accelIndex < deltaShapes.size() && deltaShapes[o.accelIndex].object == &o) {
+        CopyFilters(o, deltaShapes[o.accelIndex]);
+    }
+}
+
+WorldBVH::SlotShape WorldBVH::MakeShape(GameObject& o) {
+    SlotShape s;
+    s.object = &o;
+    CopyFilters(o, s);
+    const CollisionVolume* v = o.GetBoundingVolume();
+    const Transform& t = o.GetConstTransform();
+    if (!v) {
+        s.kind = NoShape;
+        return s;
+    }
+    s.position = t.GetWorldPosition();
+    switch (v->type) {
+        case VolumeType::Sphere:
+            s.kind = SphereShape;
+            s.radius = static_cast<const SphereVolume*>(v)->GetRadius();
+            break;
+        case VolumeType::AABB:
+            s.kind = AABBShape;
+            s.halfSizes = static_cast<const AABBVolume*>(v)->GetHalfDimensions();
+            break;
+        case VolumeType::OBB:
+            s.kind = OBBShape;
+            s.halfSizes = static_cast<const OBBVolume*>(v)->GetHalfDimensions();
+            s.orientation = t.GetWorldOrientation();
+            break;
+        default:
+            s.kind = LiveShape;
+            break;
+    }
+    return s;
+}
+
+// As CollisionDetection::RayIntersection(r, object, ...) on the object the copy was taken from.
+bool WorldBVH::TestShape(const Ray& r, const SlotShape& s, RayCollision& c, bool hitFromInside) {
+    bool hit = false;
+    switch (s.kind) {
+        case SphereShape:
+            hit = CollisionDetection::RaySphereIntersection(r, s.position, s.radius, c, hitFromInside);
+            break;
+        case AABBShape:
+            hit = CollisionDetection::RayBoxIntersection(r, s.position, s.halfSizes, c, hitFromInside);
+            break;
+        case OBBShape:
+            hit = CollisionDetection::RayOBBIntersection(r, s.position, s.orientation, s.halfSizes, c, hitFromInside);
+            break;
+        case LiveShape:
+            return CollisionDetection::RayIntersection(r, *s.object, c, hitFromInside);
+        default:
+            return false;
+    }
+    if (hit) {
+        c.node = s.object;
+    }
+    return hit;
+}
+
 template <class VisitFn>
 bool WorldBVH::Visit(const Ray& r, float& tmax, VisitFn&& visit) const {
     for (GameObject* o : always) {
-        if (visit(*o, tmax)) {
+        SlotShape s;
+        s.kind = LiveShape;
+        s.object = o;
+        CopyFilters(*o, s);
+        if (visit(s, tmax)) {
             return true;
         }
     }
     const BVHRay br = PrepareRay(r);
-    auto onSlot = [&](const std::vector<GameObject*>& slots) {
+    auto onSlot = [&](const auto& slots) {
         return [&](uint32_t slot, float& t) {
-            GameObject* o = slots[slot];
-            return o != nullptr && visit(*o, t);
+            const SlotShape& s = slots[slot];
+            return s.kind != NoShape && visit(s, t);
         };
     };
-    return deltaTree.Traverse(br, tmax, onSlot(deltaSlots)) || mainTree.Traverse(br, tmax, onSlot(mainSlots));
+    auto pre = [&](const auto& slots) {
+        return [&](uint32_t first, uint32_t count) {
+#if NCL_BVH_SSE2
+            for (uint32_t i = 0; i < count; ++i) {
+                _mm_prefetch(reinterpret_cast<const char*>(&slots[first + i]), _MM_HINT_T0);
+            }
+#else
+            (void)slots, (void)first, (void)count;
+#endif
+        };
+    };
+    return deltaTree.Traverse(br, tmax, onSlot(deltaShapes), pre(deltaShapes)) ||
+           mainTree.Traverse(br, tmax, onSlot(mainSlots), pre(mainSlots));
+}
+
+namespace {
+    // PassesFilters on a slot's copies (a slot with a shape has a volume).
+    template <class S>
+    bool SlotPasses(const S& s, const RaycastSettings& settings) {
+        return (s.filterBits & settings.layerMask) != 0 &&
+               (settings.ignore.empty() ||
+                std::find(settings.ignore.begin(), settings.ignore.end(), s.object) == settings.ignore.end());
+    }
 }
 
 bool WorldBVH::Closest(const Ray& r, const RaycastSettings& settings, RayCollision& closest) const {
@@ -400,20 +523,17 @@ bool WorldBVH::Closest(const Ray& r, const RaycastSettings& settings, RayCollisi
     int bestID = 0;
     bool found = false;
     float tmax = settings.maxDistance;
-    Visit(r, tmax, [&](GameObject& o, float& t) {
-        if (!PassesFilters(o, settings)) {
-            return false;
-        }
+    Visit(r, tmax, [&](const SlotShape& s, float& t) {
         // Seeded with the best so far, as the exhaustive loop; equal distances go to the lower ID.
         RayCollision c;
         c.rayDistance = t;
-        if (!CollisionDetection::RayIntersection(r, o, c, settings.hitFromInside)) {
+        if (!SlotPasses(s, settings) || !TestShape(r, s, c, settings.hitFromInside)) {
             return false;
         }
-        if (!found || c.rayDistance < best.rayDistance ||
-            (c.rayDistance == best.rayDistance && o.GetWorldID() < bestID)) {
+        const int id = s.worldID;
+        if (!found || c.rayDistance < best.rayDistance || (c.rayDistance == best.rayDistance && id < bestID)) {
             best = c;
-            bestID = o.GetWorldID();
+            bestID = id;
             found = true;
             t = c.rayDistance;
         }
@@ -427,13 +547,10 @@ bool WorldBVH::Closest(const Ray& r, const RaycastSettings& settings, RayCollisi
 
 bool WorldBVH::Any(const Ray& r, const RaycastSettings& settings, RayCollision& hit) const {
     float tmax = settings.maxDistance;
-    return Visit(r, tmax, [&](GameObject& o, float& t) {
-        if (!PassesFilters(o, settings)) {
-            return false;
-        }
+    return Visit(r, tmax, [&](const SlotShape& s, float& t) {
         RayCollision c;
         c.rayDistance = t;
-        if (!CollisionDetection::RayIntersection(r, o, c, settings.hitFromInside)) {
+        if (!SlotPasses(s, settings) || !TestShape(r, s, c, settings.hitFromInside)) {
             return false;
         }
         hit = c;
@@ -443,13 +560,10 @@ bool WorldBVH::Any(const Ray& r, const RaycastSettings& settings, RayCollision& 
 
 void WorldBVH::All(const Ray& r, const RaycastSettings& settings, std::vector<RayCollision>& hits) const {
     float tmax = settings.maxDistance;
-    Visit(r, tmax, [&](GameObject& o, float& t) {
-        if (!PassesFilters(o, settings)) {
-            return false;
-        }
+    Visit(r, tmax, [&](const SlotShape& s, float& t) {
         RayCollision c;
         c.rayDistance = t;
-        if (CollisionDetection::RayIntersection(r, o, c, settings.hitFromInside)) {
+        if (SlotPasses(s, settings) && TestShape(r, s, c, settings.hitFromInside)) {
             hits.push_back(c);
         }
         return false;
@@ -468,9 +582,10 @@ WorldBVH::Stats WorldBVH::GetStats() const {
     s.deltaObjects = deltaLive;
     s.alwaysObjects = always.size();
     s.nodes = mainTree.NodeCount() + deltaTree.NodeCount();
-    s.bytes = mainTree.MemoryBytes() + deltaTree.MemoryBytes() +
-              (mainSlots.capacity() + deltaSlots.capacity() + always.capacity()) * sizeof(GameObject*) +
-              dirtyMain.capacity() * sizeof(uint32_t);
+    s.treeBytes = mainTree.MemoryBytes() + deltaTree.MemoryBytes() + dirtyMain.capacity() * sizeof(uint32_t);
+    s.slotBytes = (mainSlots.capacity() + deltaShapes.capacity()) * sizeof(SlotShape) +
+                  (deltaSlots.capacity() + always.capacity()) * sizeof(GameObject*);
+    s.bytes = s.treeBytes + s.slotBytes;
     s.sahCost = mainTree.SAHCost();
     s.builtSahCost = mainTree.BuiltSAHCost();
     s.fullBuilds = fullBuilds;

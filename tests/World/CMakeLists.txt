@@ -8,4 +8,5 @@ ncl_add_test_area(WorldTests
     WorldRaycastPropertyTests.cpp
     WorldBVHTests.cpp
     WorldBVHUpdateTests.cpp
+    WorldBVHFilterTests.cpp
 )
