@@ -13,6 +13,7 @@
 
 using namespace NCL;
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 
 namespace {
     constexpr int LayerCubes = 8;

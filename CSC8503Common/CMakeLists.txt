@@ -1,31 +1,15 @@
-# The engine library: maths, transforms, objects, the world, collision volumes and ray tests.
-# No GL, no assets, no script: the renderer and the game depend on this, never the reverse.
-add_library(CSC8503Common STATIC
-    Maths/Matrix3.cpp
-    Maths/Matrix4.cpp
-    Maths/Quaternion.cpp
-    Maths/Plane.cpp
-    Ray.cpp
-    CollisionVolume.cpp
-    Camera.cpp
-    Transform.cpp
-    GameObject.cpp
-    RayPrimitives.cpp
-    RayShapes.cpp
-    CameraRays.cpp
-    BVH.cpp
-    WorldBVH.cpp
-    GameWorld.cpp
-    Debug.cpp
-    CameraControl.cpp
-    Input/Keyboard.cpp
-    Input/Mouse.cpp
-    Input/KeyNames.cpp
-    TriangleMesh.cpp
-    OBJLoader.cpp
-)
-target_include_directories(CSC8503Common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-find_package(tinyobjloader REQUIRED)  # OBJ meshes (Debian: libtinyobjloader-dev)
-target_link_libraries(CSC8503Common PRIVATE tinyobjloader::tinyobjloader ncl_warnings)
-find_package(Threads REQUIRED)  # GameWorld::RaycastClosestBatch (std::jthread)
-target_link_libraries(CSC8503Common PUBLIC Threads::Threads)
+# The engine, one library per tier folder; arrows point one way (tools/check_layers.py checks it):
+#   Maths <- Collision <- World,   Maths <- Input <- World,   Maths <- Debug <- World.
+# No GL, no assets, no script anywhere here: the renderer and the game depend on these, never the
+# reverse. Each library exports its own folder, so includes use the tutorial's short names
+# (#include "GameWorld.h").
+add_subdirectory(Maths)
+add_subdirectory(Collision)
+add_subdirectory(Input)
+add_subdirectory(Debug)
+add_subdirectory(World)
+
+# Everything above, for code that uses the whole engine (the game, tests, tools).
+add_library(CSC8503Common INTERFACE)
+target_link_libraries(CSC8503Common INTERFACE CSC8503Maths CSC8503Collision CSC8503Input CSC8503Debug
+    CSC8503World)

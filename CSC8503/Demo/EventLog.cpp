@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 using NCL::Rendering::Status;
 
 namespace {

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 
 namespace {
     std::string Quoted(const std::string& name) { return name.empty() ? "nothing" : "'" + name + "'"; }

@@ -2,7 +2,7 @@
 // The world and the rays as JSON, for --dump-scene and events.jsonl (schemas in the README), so
 // anyone can check a pick independently of this program.
 #include "GameWorld.h"
-#include "Maths/Vector2.h"
+#include "Vector2.h"
 #include "RayEvent.h"
 
 #include <nlohmann/json_fwd.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-#include "Maths/Vector2.h"
+#include "Vector2.h"
 #include "Ray.h"
 #include "RaycastSettings.h"
 

@@ -14,6 +14,7 @@
 
 using namespace NCL;
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 
 namespace {
     constexpr Vector4 CubeColour{0.85f, 0.55f, 0.25f, 1.0f};

@@ -8,7 +8,7 @@
 // does), so it runs and is tested without GL.
 #include "Debug.h"
 #include "GameWorld.h"
-#include "Input/InputState.h"
+#include "InputState.h"
 #include "RayEvent.h"
 #include "TriangleMesh.h"
 
@@ -40,8 +40,8 @@ namespace NCL::CSC8503 {
             LayerMask mask;
         };
 
-        static constexpr Vector4 SelectedColour{0.0f, 1.0f, 0.0f, 1.0f};  // green, as the tutorial
-        static constexpr Vector4 SeenColour{1.0f, 0.0f, 1.0f, 1.0f};      // magenta
+        static constexpr Maths::Vector4 SelectedColour{0.0f, 1.0f, 0.0f, 1.0f};  // green, as the tutorial
+        static constexpr Maths::Vector4 SeenColour{1.0f, 0.0f, 1.0f, 1.0f};      // magenta
         static constexpr float RayLineSeconds = 3.0f;  // how long a cast ray stays drawn
 
         // `seed` fixes the world's layout: the same seed gives the same world every run. The
@@ -52,7 +52,7 @@ namespace NCL::CSC8503 {
         // One frame: camera (when not in select mode), keys, selection, sight ray, locked camera,
         // on-screen text. `screenSize` is the window in pixels. Debug lines and text for this
         // frame are recorded; the caller draws them and then calls Debug::UpdateRenderables(dt).
-        void UpdateGame(float dt, const InputState& input, const Vector2& screenSize);
+        void UpdateGame(float dt, const InputState& input, const Maths::Vector2& screenSize);
 
         GameWorld& GetWorld() { return world; }
         const GameWorld& GetWorld() const { return world; }
@@ -79,23 +79,23 @@ namespace NCL::CSC8503 {
 
     protected:
         void UpdateKeys(const Keyboard& keyboard);
-        bool SelectObject(const InputState& input, const Vector2& screenSize);
+        bool SelectObject(const InputState& input, const Maths::Vector2& screenSize);
         void CastSightRay();
         void UpdateLockedCamera();
         void PrintHelp() const;
 
         void InitMixedGridWorld(int numRows, int numCols, float rowSpacing, float colSpacing);
-        GameObject* AddFloorToWorld(const Vector3& position);
-        GameObject* AddSphereToWorld(const std::string& name, const Vector3& position, float radius);
-        GameObject* AddCubeToWorld(const std::string& name, const Vector3& position, const Vector3& dimensions);
-        GameObject* AddOBBToWorld(const std::string& name, const Vector3& position, const Vector3& dimensions,
-                                  const Quaternion& orientation);
-        GameObject* AddCapsuleToWorld(const std::string& name, const Vector3& position, float halfHeight,
+        GameObject* AddFloorToWorld(const Maths::Vector3& position);
+        GameObject* AddSphereToWorld(const std::string& name, const Maths::Vector3& position, float radius);
+        GameObject* AddCubeToWorld(const std::string& name, const Maths::Vector3& position, const Maths::Vector3& dimensions);
+        GameObject* AddOBBToWorld(const std::string& name, const Maths::Vector3& position, const Maths::Vector3& dimensions,
+                                  const Maths::Quaternion& orientation);
+        GameObject* AddCapsuleToWorld(const std::string& name, const Maths::Vector3& position, float halfHeight,
                                       float radius);
-        GameObject* AddMeshToWorld(const std::string& name, const Vector3& position, const Quaternion& orientation);
-        GameObject* AddObject(std::unique_ptr<GameObject> o, const Vector4& colour);
+        GameObject* AddMeshToWorld(const std::string& name, const Maths::Vector3& position, const Maths::Quaternion& orientation);
+        GameObject* AddObject(std::unique_ptr<GameObject> o, const Maths::Vector4& colour);
 
-        void RecordRay(RayEvent::Source source, const Vector2& pixel, const Ray& ray, const RaycastSettings& settings,
+        void RecordRay(RayEvent::Source source, const Maths::Vector2& pixel, const Ray& ray, const RaycastSettings& settings,
                        bool hit, const RayCollision& collision);
         void SetSelected(GameObject* o);
         void SetSeen(GameObject* o);
@@ -112,10 +112,10 @@ namespace NCL::CSC8503 {
         GameObject* selectionObject = nullptr;
         GameObject* seenObject = nullptr;
         GameObject* lockedObject = nullptr;
-        Vector3 lockedOffset{0.0f, 14.0f, 20.0f};
+        Maths::Vector3 lockedOffset{0.0f, 14.0f, 20.0f};
         float selectionDistance = 0.0f;
 
-        std::unordered_map<const GameObject*, Vector4> baseColours;  // colour before highlighting
+        std::unordered_map<const GameObject*, Maths::Vector4> baseColours;  // colour before highlighting
         std::vector<RayEvent> pendingEvents;
         RayEvent lastEvent;
         bool hasLastEvent = false;

@@ -119,8 +119,8 @@ namespace NCL::CSC8503 {
         const Rendering::OGLMesh* TriangleMeshDrawing(const std::shared_ptr<const TriangleMesh>& mesh);
         void FitLight(const std::vector<DrawItem>& items);
         void DrawShadowMap(const std::vector<DrawItem>& items);
-        void DrawScene(const std::vector<DrawItem>& items, const Matrix4& viewProj, const Vector3& cameraPos);
-        void DrawDebugLines(const Matrix4& viewProj);
+        void DrawScene(const std::vector<DrawItem>& items, const Maths::Matrix4& viewProj, const Maths::Vector3& cameraPos);
+        void DrawDebugLines(const Maths::Matrix4& viewProj);
         void DrawOverlay(const RenderFrameOptions& frame);
         Rendering::Status OnResize(int width, int height) override;
 

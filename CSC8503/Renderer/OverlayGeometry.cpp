@@ -8,6 +8,7 @@
 
 using namespace NCL;
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 using NCL::Maths::Vector2;
 using NCL::Maths::Vector4;
 

@@ -5,8 +5,8 @@
 #include <string_view>
 #include <vector>
 
-#include "Maths/Vector2.h"
-#include "Maths/Vector4.h"
+#include "Vector2.h"
+#include "Vector4.h"
 
 namespace NCL::CSC8503::Overlay {
     constexpr int OverlayVertexFloats = 6;

@@ -1,6 +1,7 @@
 #include "ScriptCommand.h"
 
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 
 std::string_view NCL::CSC8503::ScriptCommandName(ScriptCommandType type) {
     switch (type) {

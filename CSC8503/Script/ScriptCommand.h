@@ -1,10 +1,10 @@
 #pragma once
 // One parsed line of a demo script, and the limits the parser enforces. The language itself,
 // and which commands take frames, is described at the top of ScriptRunner.h.
-#include "Input/KeyboardKeys.h"
-#include "Input/Mouse.h"
-#include "Maths/Vector2.h"
-#include "Maths/Vector3.h"
+#include "KeyboardKeys.h"
+#include "Mouse.h"
+#include "Vector2.h"
+#include "Vector3.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,7 +1,7 @@
 #include "ScriptParser.h"
 
 #include "EditDistance.h"
-#include "Input/InputNames.h"
+#include "InputNames.h"
 #include "ScriptLexer.h"
 #include "ScriptOutputNames.h"
 
@@ -16,6 +16,7 @@
 
 using namespace NCL;
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 
 namespace {
     using Args = std::span<const ScriptToken>;

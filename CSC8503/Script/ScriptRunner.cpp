@@ -4,6 +4,7 @@
 
 using namespace NCL;
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 
 ScriptRunner::ScriptRunner(Script s) : script(std::move(s)) {
     const Maths::Vector2 size(static_cast<float>(script.windowWidth), static_cast<float>(script.windowHeight));

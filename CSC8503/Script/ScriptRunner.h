@@ -47,7 +47,7 @@
 //   tap Q, wait 2            -> 3 frames: Q pressed in frame 0, up in frames 1 and 2.
 //   press W, wait 3, release W, screenshot a.png -> 4 frames: W down 0-2, up in 3, shot after 3.
 //   window 800 600           -> 0 frames (nothing to show).
-#include "Input/InputState.h"
+#include "InputState.h"
 #include "ScriptParser.h"
 
 #include <cstdint>

@@ -15,7 +15,7 @@
 //
 // Set programmatically (the script runner does this): UpdateFrameState() once at the start of
 // each frame, then the setters for whatever happened in that frame. Plain data; copyable.
-#include "Maths/Vector2.h"
+#include "Vector2.h"
 
 #include <array>
 

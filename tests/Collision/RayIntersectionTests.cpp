@@ -70,7 +70,7 @@ namespace RayIntersectionTestsHelpers {
     TEST(RayIntersectionDispatch, TypesWithoutRayTest_NeverHit) {
         const Ray ray({0, 0, 0}, {0, 0, -1});
         for (const VolumeType type : {VolumeType::Compound, VolumeType::Invalid}) {
-            SCOPED_TRACE(NCL::VolumeTypeName(type));
+            SCOPED_TRACE(NCL::CSC8503::VolumeTypeName(type));
             const OtherVolume vol(type);
             RayCollision c = Sentinel();
             EXPECT_FALSE(CD::RayIntersection(ray, MakeTransform({0, 0, -6}), vol, c, true));

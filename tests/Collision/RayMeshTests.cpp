@@ -12,9 +12,9 @@
 
 namespace RayMeshTestsHelpers {
     using namespace ShapeTestUtils;
-    using NCL::LoadOBJ;
-    using NCL::MeshVolume;
-    using NCL::TriangleMesh;
+    using NCL::CSC8503::LoadOBJ;
+    using NCL::CSC8503::MeshVolume;
+    using NCL::CSC8503::TriangleMesh;
 
     // The box [-h, h] as 12 counter-clockwise (outward-facing) triangles.
     std::shared_ptr<const TriangleMesh> BoxMesh(const Vector3& h) {

@@ -26,14 +26,14 @@
 #include <string>
 
 namespace ShapeTestUtils {
-    using NCL::AABBVolume;
-    using NCL::CapsuleVolume;
-    using NCL::CollisionVolume;
-    using NCL::OBBVolume;
-    using NCL::Ray;
-    using NCL::RayCollision;
-    using NCL::SphereVolume;
-    using NCL::VolumeType;
+    using NCL::CSC8503::AABBVolume;
+    using NCL::CSC8503::CapsuleVolume;
+    using NCL::CSC8503::CollisionVolume;
+    using NCL::CSC8503::OBBVolume;
+    using NCL::CSC8503::Ray;
+    using NCL::CSC8503::RayCollision;
+    using NCL::CSC8503::SphereVolume;
+    using NCL::CSC8503::VolumeType;
     using NCL::CSC8503::GameObject;
     using NCL::CSC8503::GameWorld;
     using NCL::CSC8503::RaycastSettings;

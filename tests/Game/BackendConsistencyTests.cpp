@@ -5,6 +5,7 @@
 
 using namespace NCL;
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 using namespace NCL::Rendering;
 
 namespace BackendConsistencyTests {

@@ -18,6 +18,7 @@
 
 using namespace NCL;
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 using nlohmann::json;
 namespace fs = std::filesystem;
 

@@ -12,6 +12,7 @@
 
 using namespace NCL;
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 using namespace NCL::Rendering;
 
 namespace ShaderErrorTests {

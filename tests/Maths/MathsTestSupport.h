@@ -1,11 +1,11 @@
 #pragma once
 // Shared by the Maths tests: GLM conversions (GLM is the oracle), seeded random inputs, and
 // comparisons whose tolerances say what they allow.
-#include <Maths/Matrix3.h>
-#include <Maths/Matrix4.h>
-#include <Maths/Quaternion.h>
-#include <Maths/Vector3.h>
-#include <Maths/Vector4.h>
+#include "Matrix3.h"
+#include "Matrix4.h"
+#include "Quaternion.h"
+#include "Vector3.h"
+#include "Vector4.h"
 
 #include <gtest/gtest.h>
 

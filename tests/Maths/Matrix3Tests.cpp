@@ -1,7 +1,7 @@
 #include "MathsTestSupport.h"
 
-#include <Maths/Matrix3.h>
-#include <Maths/Matrix4.h>
+#include "Matrix3.h"
+#include "Matrix4.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -1,6 +1,6 @@
 #include "MathsTestSupport.h"
 
-#include <Maths/Plane.h>
+#include "Plane.h"
 
 using namespace NCL::Maths;
 using namespace MathsTestSupport;

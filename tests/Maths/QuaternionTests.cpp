@@ -1,8 +1,8 @@
 #include "MathsTestSupport.h"
 
-#include <Maths/Matrix3.h>
-#include <Maths/Matrix4.h>
-#include <Maths/Quaternion.h>
+#include "Matrix3.h"
+#include "Matrix4.h"
+#include "Quaternion.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -1,9 +1,9 @@
 #include "MathsTestSupport.h"
 
-#include <Maths/Maths.h>
-#include <Maths/Vector2.h>
-#include <Maths/Vector3.h>
-#include <Maths/Vector4.h>
+#include "Maths.h"
+#include "Vector2.h"
+#include "Vector3.h"
+#include "Vector4.h"
 
 using namespace NCL::Maths;
 using namespace MathsTestSupport;

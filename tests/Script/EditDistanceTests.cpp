@@ -6,6 +6,7 @@
 #include <string_view>
 
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 
 namespace EditDistanceTests {
     constexpr std::string_view commands[] = {"window", "camera", "mouse", "move", "click", "wait", "wheel"};

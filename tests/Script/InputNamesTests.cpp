@@ -1,5 +1,5 @@
 // Key and button names: the tutorial's enumerator names, any case, both ways.
-#include "Input/InputNames.h"
+#include "InputNames.h"
 
 #include <gtest/gtest.h>
 

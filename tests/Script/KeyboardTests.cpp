@@ -1,5 +1,5 @@
 // Keyboard: one key over consecutive frames, as the tutorial's Window samples it once a frame.
-#include "Input/Keyboard.h"
+#include "Keyboard.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Mouse: buttons over consecutive frames, a pointer in an 800x600 window, motion and wheel.
-#include "Input/InputState.h"
+#include "InputState.h"
 
 #include <gtest/gtest.h>
 

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 
 namespace ScriptHostileInputTests {
     std::string Errors(std::string_view text) {

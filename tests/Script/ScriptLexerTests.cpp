@@ -6,6 +6,7 @@
 #include <string>
 
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 
 TEST(ScriptLexer, SplitsOnBlanksAndDropsComments) {
     std::vector<ScriptToken> t;

@@ -7,6 +7,7 @@
 
 using namespace NCL;
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 
 namespace ScriptParserTests {
     // The one error a script gives, as printed; "" when it parses.

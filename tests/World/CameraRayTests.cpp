@@ -3,9 +3,9 @@
 // every tolerance below measures the engine's float arithmetic alone.
 #include "Camera.h"
 #include "CollisionDetection.h"
-#include "Maths/Matrix4.h"
-#include "Maths/Vector2.h"
-#include "Maths/Vector3.h"
+#include "Matrix4.h"
+#include "Vector2.h"
+#include "Vector3.h"
 #include "Ray.h"
 
 #include <glm/glm.hpp>
@@ -18,8 +18,8 @@
 #include <string>
 
 namespace CameraRayTests {
-    using NCL::Camera;
-    using NCL::Ray;
+    using NCL::CSC8503::Camera;
+    using NCL::CSC8503::Ray;
     using NCL::Maths::Matrix4;
     using NCL::Maths::Vector2;
     using NCL::Maths::Vector3;

@@ -13,11 +13,11 @@
 #include <vector>
 
 namespace GameWorldTests {
-    using NCL::CollisionVolume;
-    using NCL::Ray;
-    using NCL::RayCollision;
-    using NCL::SphereVolume;
-    using NCL::VolumeType;
+    using NCL::CSC8503::CollisionVolume;
+    using NCL::CSC8503::Ray;
+    using NCL::CSC8503::RayCollision;
+    using NCL::CSC8503::SphereVolume;
+    using NCL::CSC8503::VolumeType;
     using NCL::CSC8503::GameObject;
     using NCL::CSC8503::GameWorld;
     using NCL::CSC8503::Layer::Default;
@@ -303,7 +303,7 @@ namespace GameWorldTests {
     TEST(GameWorldCamera, MainCameraStartsWithTutorialDefaults) {
         // The tutorial's camera: origin, pitch 0, yaw 0, fov 45, near 1, far 100.
         GameWorld world;
-        const NCL::Camera& c = world.GetMainCamera();
+        const NCL::CSC8503::Camera& c = world.GetMainCamera();
         EXPECT_EQ(c.GetPosition(), Vector3(0, 0, 0));
         EXPECT_EQ(c.GetPitch(), 0.0f);
         EXPECT_EQ(c.GetYaw(), 0.0f);

@@ -16,9 +16,9 @@
 #include <vector>
 
 namespace LayerFilterTests {
-    using NCL::Ray;
-    using NCL::RayCollision;
-    using NCL::SphereVolume;
+    using NCL::CSC8503::Ray;
+    using NCL::CSC8503::RayCollision;
+    using NCL::CSC8503::SphereVolume;
     using NCL::CSC8503::AllLayers;
     using NCL::CSC8503::DefaultRaycastLayers;
     using NCL::CSC8503::GameObject;

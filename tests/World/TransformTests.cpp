@@ -1,8 +1,8 @@
 // Transform's model matrix and axes, and CollisionDetection::BuildRayFromModelMatrix, against GLM.
 #include "CollisionDetection.h"
-#include "Maths/Matrix4.h"
-#include "Maths/Quaternion.h"
-#include "Maths/Vector3.h"
+#include "Matrix4.h"
+#include "Quaternion.h"
+#include "Vector3.h"
 #include "Ray.h"
 #include "Transform.h"
 
@@ -16,7 +16,7 @@
 #include <random>
 
 namespace TransformTests {
-    using NCL::Ray;
+    using NCL::CSC8503::Ray;
     using NCL::CSC8503::Transform;
     using NCL::Maths::Matrix4;
     using NCL::Maths::Quaternion;

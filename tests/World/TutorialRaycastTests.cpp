@@ -16,10 +16,10 @@
 #include <vector>
 
 namespace TutorialRaycastTests {
-    using NCL::AABBVolume;
-    using NCL::Ray;
-    using NCL::RayCollision;
-    using NCL::SphereVolume;
+    using NCL::CSC8503::AABBVolume;
+    using NCL::CSC8503::Ray;
+    using NCL::CSC8503::RayCollision;
+    using NCL::CSC8503::SphereVolume;
     using NCL::CSC8503::GameObject;
     using NCL::CSC8503::GameWorld;
     using NCL::CSC8503::RaycastMode;
@@ -337,7 +337,7 @@ namespace TutorialRaycastTests {
         std::vector<RayCollision> all;
         EXPECT_EQ(world.RaycastAll(AlongX(), all), 1u);
         // The sphere's volume taken away: nothing left to hit.
-        s->SetBoundingVolume(std::unique_ptr<NCL::CollisionVolume>());
+        s->SetBoundingVolume(std::unique_ptr<NCL::CSC8503::CollisionVolume>());
         EXPECT_FALSE(world.RaycastClosest(AlongX(), hit));
     }
 

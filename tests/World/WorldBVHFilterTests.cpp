@@ -20,12 +20,12 @@
 #include <vector>
 
 namespace WorldBVHFilterTests {
-    using NCL::AABBVolume;
-    using NCL::CapsuleVolume;
-    using NCL::OBBVolume;
-    using NCL::Ray;
-    using NCL::RayCollision;
-    using NCL::SphereVolume;
+    using NCL::CSC8503::AABBVolume;
+    using NCL::CSC8503::CapsuleVolume;
+    using NCL::CSC8503::OBBVolume;
+    using NCL::CSC8503::Ray;
+    using NCL::CSC8503::RayCollision;
+    using NCL::CSC8503::SphereVolume;
     using NCL::CSC8503::AllLayers;
     using NCL::CSC8503::GameObject;
     using NCL::CSC8503::GameWorld;

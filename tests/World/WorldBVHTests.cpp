@@ -29,13 +29,13 @@
 #include <vector>
 
 namespace WorldBVHTests {
-    using NCL::AABBVolume;
-    using NCL::Camera;
-    using NCL::CapsuleVolume;
-    using NCL::OBBVolume;
-    using NCL::Ray;
-    using NCL::RayCollision;
-    using NCL::SphereVolume;
+    using NCL::CSC8503::AABBVolume;
+    using NCL::CSC8503::Camera;
+    using NCL::CSC8503::CapsuleVolume;
+    using NCL::CSC8503::OBBVolume;
+    using NCL::CSC8503::Ray;
+    using NCL::CSC8503::RayCollision;
+    using NCL::CSC8503::SphereVolume;
     using NCL::CSC8503::AllLayers;
     using NCL::CSC8503::GameObject;
     using NCL::CSC8503::GameWorld;
@@ -86,21 +86,21 @@ namespace WorldBVHTests {
     }
 
     // A random tetrahedron (4 triangles, outward) with vertices within `size` of its origin.
-    std::shared_ptr<const NCL::TriangleMesh> RandomTetrahedron(std::mt19937& rng, float size) {
+    std::shared_ptr<const NCL::CSC8503::TriangleMesh> RandomTetrahedron(std::mt19937& rng, float size) {
         std::vector<Vector3> v = {{size, 0, 0}, {0, size, 0}, {0, 0, size}, {-size, -size, -size}};
         for (Vector3& p : v) {
             p += Vector3(Uniform(rng, -0.3f, 0.3f), Uniform(rng, -0.3f, 0.3f), Uniform(rng, -0.3f, 0.3f)) * size;
         }
-        auto mesh = std::make_shared<NCL::TriangleMesh>();
+        auto mesh = std::make_shared<NCL::CSC8503::TriangleMesh>();
         std::string error;
-        EXPECT_TRUE(NCL::TriangleMesh::Create(std::move(v), {0, 1, 2, 0, 3, 1, 1, 3, 2, 2, 3, 0}, *mesh, error)) << error;
+        EXPECT_TRUE(NCL::CSC8503::TriangleMesh::Create(std::move(v), {0, 1, 2, 0, 3, 1, 1, 3, 2, 2, 3, 0}, *mesh, error)) << error;
         return mesh;
     }
 
     // A random volume of one of the kinds (0 sphere, 1 AABB, 2 OBB, 3 capsule, 4 mesh).
-    std::unique_ptr<NCL::CollisionVolume> RandomVolume(std::mt19937& rng, int kind, float lo, float hi) {
+    std::unique_ptr<NCL::CSC8503::CollisionVolume> RandomVolume(std::mt19937& rng, int kind, float lo, float hi) {
         switch (kind) {
-            case 4: return std::make_unique<NCL::MeshVolume>(RandomTetrahedron(rng, Uniform(rng, lo, hi)), Chance(rng, 0.3f));
+            case 4: return std::make_unique<NCL::CSC8503::MeshVolume>(RandomTetrahedron(rng, Uniform(rng, lo, hi)), Chance(rng, 0.3f));
             case 0: return std::make_unique<SphereVolume>(Uniform(rng, lo, hi));
             case 1: return std::make_unique<AABBVolume>(Vector3(Uniform(rng, lo, hi), Uniform(rng, lo, hi), Uniform(rng, lo, hi)));
             case 2: return std::make_unique<OBBVolume>(Vector3(Uniform(rng, lo, hi), Uniform(rng, lo, hi), Uniform(rng, lo, hi)));
@@ -128,21 +128,21 @@ namespace WorldBVHTests {
             const int kind = UniformInt(rng, 0, 4);
             if (previous && Chance(rng, 0.05f)) {
                 // An exact copy of the previous object: same volume kind and size, same transform.
-                const NCL::CollisionVolume* v = previous->GetBoundingVolume();
+                const NCL::CSC8503::CollisionVolume* v = previous->GetBoundingVolume();
                 if (v) {
                     switch (v->type) {
-                        case NCL::VolumeType::Sphere:
+                        case NCL::CSC8503::VolumeType::Sphere:
                             o->SetBoundingVolume(std::make_unique<SphereVolume>(static_cast<const SphereVolume*>(v)->GetRadius()));
                             break;
-                        case NCL::VolumeType::AABB:
+                        case NCL::CSC8503::VolumeType::AABB:
                             o->SetBoundingVolume(std::make_unique<AABBVolume>(static_cast<const AABBVolume*>(v)->GetHalfDimensions()));
                             break;
-                        case NCL::VolumeType::OBB:
+                        case NCL::CSC8503::VolumeType::OBB:
                             o->SetBoundingVolume(std::make_unique<OBBVolume>(static_cast<const OBBVolume*>(v)->GetHalfDimensions()));
                             break;
-                        case NCL::VolumeType::Mesh: {
-                            const auto* m = static_cast<const NCL::MeshVolume*>(v);
-                            o->SetBoundingVolume(std::make_unique<NCL::MeshVolume>(m->GetSharedMesh(), m->CullsBackFaces()));
+                        case NCL::CSC8503::VolumeType::Mesh: {
+                            const auto* m = static_cast<const NCL::CSC8503::MeshVolume*>(v);
+                            o->SetBoundingVolume(std::make_unique<NCL::CSC8503::MeshVolume>(m->GetSharedMesh(), m->CullsBackFaces()));
                             break;
                         }
                         default: {
@@ -291,7 +291,7 @@ namespace WorldBVHTests {
                 // when it is one), started some way back along the tangent.
                 const Vector3 c = o->GetTransform().GetPosition();
                 float radius = 1.0f;
-                if (const auto* v = o->GetBoundingVolume(); v && v->type == NCL::VolumeType::Sphere) {
+                if (const auto* v = o->GetBoundingVolume(); v && v->type == NCL::CSC8503::VolumeType::Sphere) {
                     radius = static_cast<const SphereVolume*>(v)->GetRadius();
                 }
                 const Vector3 n = RandomUnit(rng);
@@ -306,7 +306,7 @@ namespace WorldBVHTests {
                 // In the plane of a box face (AABB: exactly axis-aligned), along the face.
                 const Vector3 c = o->GetTransform().GetPosition();
                 Vector3 h(1, 1, 1);
-                if (const auto* v = o->GetBoundingVolume(); v && v->type == NCL::VolumeType::AABB) {
+                if (const auto* v = o->GetBoundingVolume(); v && v->type == NCL::CSC8503::VolumeType::AABB) {
                     h = static_cast<const AABBVolume*>(v)->GetHalfDimensions();
                 }
                 const int a = UniformInt(rng, 0, 2);
@@ -424,7 +424,7 @@ namespace WorldBVHTests {
         Populate(world, rng, spec);
         const float inf = std::numeric_limits<float>::infinity();
         const float nan = std::numeric_limits<float>::quiet_NaN();
-        auto add = [&](std::unique_ptr<NCL::CollisionVolume> v, const Vector3& p) {
+        auto add = [&](std::unique_ptr<NCL::CSC8503::CollisionVolume> v, const Vector3& p) {
             auto o = std::make_unique<GameObject>();
             o->SetBoundingVolume(std::move(v));
             o->GetTransform().SetPosition(p);

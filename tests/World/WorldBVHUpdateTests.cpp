@@ -20,12 +20,12 @@
 #include <vector>
 
 namespace WorldBVHUpdateTests {
-    using NCL::AABBVolume;
-    using NCL::CapsuleVolume;
-    using NCL::OBBVolume;
-    using NCL::Ray;
-    using NCL::RayCollision;
-    using NCL::SphereVolume;
+    using NCL::CSC8503::AABBVolume;
+    using NCL::CSC8503::CapsuleVolume;
+    using NCL::CSC8503::OBBVolume;
+    using NCL::CSC8503::Ray;
+    using NCL::CSC8503::RayCollision;
+    using NCL::CSC8503::SphereVolume;
     using NCL::CSC8503::AllLayers;
     using NCL::CSC8503::GameObject;
     using NCL::CSC8503::GameWorld;
@@ -56,7 +56,7 @@ namespace WorldBVHUpdateTests {
         std::normal_distribution<float> g(0.0f, 1.0f);
         return Quaternion(g(rng), g(rng), g(rng), g(rng)).Normalised();
     }
-    std::unique_ptr<NCL::CollisionVolume> RandomVolume(std::mt19937& rng) {
+    std::unique_ptr<NCL::CSC8503::CollisionVolume> RandomVolume(std::mt19937& rng) {
         const float s = Uniform(rng, 0.3f, 3.0f);
         switch (UniformInt(rng, 0, 4)) {
             case 0: return std::make_unique<SphereVolume>(s);

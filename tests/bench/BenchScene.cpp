@@ -2,7 +2,7 @@
 
 #include "Camera.h"
 #include "CollisionDetection.h"
-#include "Maths/Vector2.h"
+#include "Vector2.h"
 
 #include <algorithm>
 #include <cmath>
@@ -121,7 +121,7 @@ namespace RaycastBench {
     }
 
     CameraRays MakeCameraRays(int width, int height) {
-        NCL::Camera camera(-4.0f, 0.0f, Vector3(500.0f, 60.0f, 1010.0f));
+        NCL::CSC8503::Camera camera(-4.0f, 0.0f, Vector3(500.0f, 60.0f, 1010.0f));
         camera.SetFieldOfVision(45.0f).SetNearPlane(0.5f).SetFarPlane(2000.0f);
         const NCL::Maths::Vector2 screen(static_cast<float>(width), static_cast<float>(height));
         CameraRays out;

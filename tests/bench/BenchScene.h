@@ -2,8 +2,8 @@
 // The benchmark's inputs: a deterministic scene of N objects and the rays cast into it, in plain
 // numbers that every engine converts to its own form, plus an independent point-inside oracle.
 #include "CollisionVolume.h"
-#include "Maths/Quaternion.h"
-#include "Maths/Vector3.h"
+#include "Quaternion.h"
+#include "Vector3.h"
 #include "Ray.h"
 
 #include <cstdint>
@@ -12,8 +12,8 @@
 #include <vector>
 
 namespace RaycastBench {
-    using NCL::Ray;
-    using NCL::VolumeType;
+    using NCL::CSC8503::Ray;
+    using NCL::CSC8503::VolumeType;
     using NCL::Maths::Quaternion;
     using NCL::Maths::Vector3;
 

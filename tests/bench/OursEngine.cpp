@@ -11,7 +11,8 @@
 
 namespace RaycastBench {
     using namespace NCL::CSC8503;
-    using NCL::RayCollision;
+using namespace NCL::Maths;
+    using NCL::CSC8503::RayCollision;
 
     namespace {
         using Clock = std::chrono::steady_clock;
@@ -32,7 +33,7 @@ namespace RaycastBench {
         // implementation it is built with.
         //  - the batch call: every ray's closest hit, results in input order, hit flags per ray;
         template <class W>
-        concept HasBatch = requires(const W& w, std::span<const NCL::Ray> rays, std::span<RayCollision> out,
+        concept HasBatch = requires(const W& w, std::span<const NCL::CSC8503::Ray> rays, std::span<RayCollision> out,
                                     std::span<std::uint8_t> hit, const RaycastSettings& s) {
             w.RaycastClosestBatch(rays, out, hit, s, 1);
         };
@@ -47,7 +48,7 @@ namespace RaycastBench {
 
         // Templates, so that each call is only compiled where it exists.
         template <class W>
-        void CastBatch(const W& world, std::span<const NCL::Ray> rays, const RaycastSettings& settings, int threads,
+        void CastBatch(const W& world, std::span<const NCL::CSC8503::Ray> rays, const RaycastSettings& settings, int threads,
                        std::vector<RayCollision>& hits, std::vector<std::uint8_t>& found, std::span<RawHit> out) {
             if constexpr (HasBatch<W>) {
                 hits.resize(rays.size());
@@ -69,7 +70,7 @@ namespace RaycastBench {
                 return "AddGameObject x N + UpdateAccelerationStructure()";
             } else {
                 RayCollision first;
-                world.RaycastClosest(NCL::Ray(Vector3(-1.0f, -1.0f, -1.0f), Vector3(1.0f, 1.0f, 1.0f)), first, settings);
+                world.RaycastClosest(NCL::CSC8503::Ray(Vector3(-1.0f, -1.0f, -1.0f), Vector3(1.0f, 1.0f, 1.0f)), first, settings);
                 return "AddGameObject x N + first query";
             }
         }
@@ -114,9 +115,9 @@ namespace RaycastBench {
                 auto o = std::make_unique<GameObject>();
                 o->GetTransform().SetPosition(s.centre).SetOrientation(s.orientation);
                 switch (s.type) {
-                    case NCL::VolumeType::Sphere: o->SetBoundingVolume(std::make_unique<NCL::SphereVolume>(s.half.x)); break;
-                    case NCL::VolumeType::AABB: o->SetBoundingVolume(std::make_unique<NCL::AABBVolume>(s.half)); break;
-                    default: o->SetBoundingVolume(std::make_unique<NCL::OBBVolume>(s.half)); break;
+                    case NCL::CSC8503::VolumeType::Sphere: o->SetBoundingVolume(std::make_unique<NCL::CSC8503::SphereVolume>(s.half.x)); break;
+                    case NCL::CSC8503::VolumeType::AABB: o->SetBoundingVolume(std::make_unique<NCL::CSC8503::AABBVolume>(s.half)); break;
+                    default: o->SetBoundingVolume(std::make_unique<NCL::CSC8503::OBBVolume>(s.half)); break;
                 }
                 impl->staged.push_back(std::move(o));
             }

@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "Maths/Vector2.h"
-#include "Maths/Vector3.h"
+#include "Vector2.h"
+#include "Vector3.h"
 
 namespace NCL::Rendering {
     struct MeshData {

@@ -16,6 +16,7 @@
 
 using namespace NCL;
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 
 namespace {
     // Reads the fuzz input as a stream of values; past the end, everything reads as zero.

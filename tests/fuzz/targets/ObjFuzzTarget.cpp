@@ -6,6 +6,7 @@
 #include <string>
 
 int NCL::Fuzz::ObjTarget(const std::uint8_t* data, std::size_t size) {
+    using namespace NCL::CSC8503;
     std::shared_ptr<const TriangleMesh> mesh;
     std::string error;
     const std::string text(reinterpret_cast<const char*>(data), size);

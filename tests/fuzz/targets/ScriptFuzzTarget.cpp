@@ -7,6 +7,7 @@
 #include <string_view>
 
 using namespace NCL::CSC8503;
+using namespace NCL::Maths;
 
 int NCL::Fuzz::ScriptTarget(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -1,0 +1,314 @@
+#pragma once
+// A wide bounding volume hierarchy over an array of axis-aligned boxes, for ray queries. It knows
+// nothing of objects or shapes: the caller builds it over boxes (world objects, triangles of a
+// mesh), gets back the order in which the primitives were laid out, and traverses it with a
+// callback that tests one primitive. BVH8 after its inner nodes, NodeWidth = 8 children wide;
+// leaves are blocks of LeafSize = 4 primitives.
+//
+// Layout: every inner node holds the boxes of its eight children as structure-of-arrays floats
+// (256 bytes, four cache lines), slab-tested four at a time with SSE (Wald et al., "Getting Rid of
+// Packets", 2008; Embree's BVH8 on 4-wide SIMD). Eight children rather than four make the tree
+// about a third shallower, and a ray's cost is dominated by the chain of dependent node loads
+// down it. A leaf is a block of up to four primitive boxes in the same layout, so its primitives
+// are box-tested four at a time before the callback runs. Empty lanes hold an empty box (+inf,
+// -inf) and are never hit. Nodes are stored in depth-first pre-order (a parent before its
+// children). A child's lines are prefetched as soon as the ray passes its box in the parent, and
+// the caller is told which primitive slots a passed leaf holds (Traverse's `pre`), so that it can
+// start loading their data too.
+//
+// Build: top-down binned SAH (Wald, "On fast Construction of SAH-based Bounding Volume
+// Hierarchies", 2007), 16 bins per axis over the primitive centroids, bin boxes grown four lanes
+// at a time; each node is made NodeWidth-wide by splitting its largest child until it has
+// NodeWidth (Embree's approach). Ranges of at most LeafSize primitives become leaves. Degenerate
+// ranges (all centroids equal) and very deep recursions fall back to a median split.
+//
+// Conservativeness: a ray passes a box when the box, grown by the ray's `margin` on every side,
+// overlaps the segment [0, tmax] of the ray as computed in floating point with the far distances
+// rounded up (Ize, "Robust BVH Ray Traversal", JCGT 2013: the far inverse direction scaled by
+// 1 + 2 gamma(3)). Callers add their own tolerance for their primitive tests to the boxes.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#if defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
+#include <emmintrin.h>
+#define NCL_BVH_SSE2 1
+#endif
+
+namespace NCL::CSC8503 {
+    // An axis-aligned box; min > max on some axis means empty.
+    struct BVHBox {
+        float min[3];
+        float max[3];
+
+        static BVHBox Empty();
+        void Grow(const BVHBox& b);
+        bool IsEmpty() const { return !(min[0] <= max[0] && min[1] <= max[1] && min[2] <= max[2]); }
+        // Half the surface area (the SAH weight); 0 for an empty box.
+        float HalfArea() const;
+        bool operator==(const BVHBox&) const = default;
+    };
+
+    // A ray prepared once for traversal: per axis the origin moved by the margin towards the near
+    // and the far plane, the inverse direction (a zero component becomes +-1e30, keeping its sign,
+    // so no 0 * inf arises), the far inverse rounded up, and which bound is the near plane.
+    struct BVHRay {
+        float orgNear[3];
+        float orgFar[3];
+        float invNear[3];
+        float invFar[3];
+        int nearRow[3];  // row of the node bounds (0-2 min, 3-5 max) that is the near plane per axis
+        int farRow[3];
+
+        // `origin` and `direction` finite, direction non-zero (it need not be unit length: the
+        // distances are then in units of |direction|). margin >= 0 grows every box tested.
+        static BVHRay Make(const float origin[3], const float direction[3], float margin);
+    };
+
+    class BVH8 {
+    public:
+        static constexpr uint32_t LeafSize = 4;
+        static constexpr uint32_t NodeWidth = 8;  // children per inner node, tested 4 at a time
+        static constexpr uint32_t NoPrimitive = 0xFFFFFFFFu;
+
+        struct alignas(64) Node {
+            float bounds[6][NodeWidth];  // [min x, min y, min z, max x, max y, max z][child]
+            // >= 0: an inner node; < 0: ~(leafIndex << 3 | count), count 0 for an empty lane.
+            int32_t child[NodeWidth];
+            uint32_t parent;  // (parent node << 3 | lane), NoPrimitive for the root
+            uint32_t pad[7];
+        };
+        static_assert(NodeWidth % 4 == 0 && NodeWidth <= 8, "lanes are tested four at a time; lane codes hold 3 bits");
+        struct alignas(32) Leaf {
+            float bounds[6][4];  // the primitives' boxes, as Node::bounds
+        };
+
+        // Builds over boxes[0..n). Empty boxes are allowed (they are never hit) but cost a slot;
+        // boxes must be finite otherwise. `order` receives, for each primitive slot s in
+        // [0, SlotCount()), the input index laid out there, or NoPrimitive for a padding slot.
+        // Traversal reports slots, so callers store their primitives in slot order.
+        void Build(std::span<const BVHBox> boxes, std::vector<uint32_t>& order);
+        void Clear();
+        bool IsEmpty() const { return nodes.empty(); }
+        // 4 per leaf block: primitives plus padding.
+        uint32_t SlotCount() const { return static_cast<uint32_t>(leaves.size() * 4); }
+
+        // Replaces the box of one slot (it stays empty until set, for padding slots); its ancestors
+        // are brought up to date by the next Refit(). An empty box removes the slot from queries.
+        void SetPrimitiveBox(uint32_t slot, const BVHBox& box);
+        // Refits the ancestors of every slot changed since the last refit or build: per changed
+        // leaf, up the parent chain until a box comes out unchanged; past an eighth of the leaves,
+        // one bottom-up pass over the whole tree instead.
+        void Refit();
+        // Surface area heuristic cost, normalised by the root's area: sum over child lanes of
+        // area(lane) / area(root) times 1 for an inner node or the primitive count for a leaf.
+        float SAHCost() const;
+        // SAHCost() right after the last Build().
+        float BuiltSAHCost() const { return builtCost; }
+        // Bytes held by the tree (nodes, leaf blocks, parent links, bookkeeping).
+        size_t MemoryBytes() const;
+        size_t NodeCount() const { return nodes.size(); }
+
+        // Visits, nearest box first, every primitive slot whose box the ray passes within
+        // [0, tmax]: fn(uint32_t slot, float& tmax) -> bool. The callback may shrink tmax (closest
+        // hit: boxes entered beyond it are skipped from then on; a box entered exactly at tmax is
+        // still visited) and returns true to stop the traversal (any hit). Returns true when
+        // stopped. Visiting order among boxes with the same entry distance is unspecified.
+        template <class Fn>
+        bool Traverse(const BVHRay& ray, float& tmax, Fn&& fn) const {
+            return Traverse(ray, tmax, fn, [](uint32_t, uint32_t) {});
+        }
+        // As above; pre(uint32_t firstSlot, uint32_t count) is called for a leaf block's slots as
+        // soon as the ray passes the block's box in its parent (before the block is tested), so
+        // that the caller can start loading the slots' data.
+        template <class Fn, class Pre>
+        bool Traverse(const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre) const;
+
+    private:
+        struct BuildState;
+        int32_t BuildNode(BuildState& s, uint32_t begin, uint32_t end, const BVHBox& bounds, uint32_t parentCode,
+                          int depth);
+        int32_t BuildLeaf(BuildState& s, uint32_t begin, uint32_t end, uint32_t parentCode);
+        // Starts loading a child (node or leaf block) into the cache.
+        void Prefetch(int32_t ref) const {
+#if NCL_BVH_SSE2
+            const char* p = ref >= 0 ? reinterpret_cast<const char*>(&nodes[static_cast<uint32_t>(ref)])
+                                     : reinterpret_cast<const char*>(&leaves[(~static_cast<uint32_t>(ref)) >> 3]);
+            _mm_prefetch(p, _MM_HINT_T0);
+            _mm_prefetch(p + 64, _MM_HINT_T0);
+            if (ref >= 0) {
+                for (size_t line = 2; line * 64 < sizeof(Node); ++line) {
+                    _mm_prefetch(p + 64 * line, _MM_HINT_T0);
+                }
+            }
+#else
+            (void)ref;
+#endif
+        }
+        BVHBox LeafUnion(uint32_t leaf) const;
+        BVHBox NodeUnion(uint32_t node) const;
+        void SetLane(uint32_t code, const BVHBox& b);
+        BVHBox GetLane(uint32_t code) const;
+
+        std::vector<Node> nodes;
+        std::vector<Leaf> leaves;
+        std::vector<uint32_t> leafParent;  // (node << 3 | lane) of each leaf
+        std::vector<uint8_t> leafDirty;
+        std::vector<uint32_t> dirtyLeaves;
+        float builtCost = 0.0f;
+    };
+
+    // ---- Traversal, inline so the callback inlines --------------------------------------------
+
+    namespace BVHDetail {
+#if NCL_BVH_SSE2
+        struct F4 {
+            __m128 v;
+        };
+        inline F4 Load(const float* p) { return {_mm_load_ps(p)}; }
+        inline F4 Splat(float x) { return {_mm_set1_ps(x)}; }
+        inline F4 Sub(F4 a, F4 b) { return {_mm_sub_ps(a.v, b.v)}; }
+        inline F4 Mul(F4 a, F4 b) { return {_mm_mul_ps(a.v, b.v)}; }
+        // a NaN in `a` gives `b` (MINPS/MAXPS return the second operand when unordered).
+        inline F4 Min(F4 a, F4 b) { return {_mm_min_ps(a.v, b.v)}; }
+        inline F4 Max(F4 a, F4 b) { return {_mm_max_ps(a.v, b.v)}; }
+        inline int LessEqualMask(F4 a, F4 b) { return _mm_movemask_ps(_mm_cmple_ps(a.v, b.v)); }
+        inline void Store(float* p, F4 a) { _mm_store_ps(p, a.v); }
+#else
+        struct F4 {
+            float v[4];
+        };
+        inline F4 Load(const float* p) { return {{p[0], p[1], p[2], p[3]}}; }
+        inline F4 Splat(float x) { return {{x, x, x, x}}; }
+        inline F4 Sub(F4 a, F4 b) { return {{a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2], a.v[3] - b.v[3]}}; }
+        inline F4 Mul(F4 a, F4 b) { return {{a.v[0] * b.v[0], a.v[1] * b.v[1], a.v[2] * b.v[2], a.v[3] * b.v[3]}}; }
+        inline F4 Min(F4 a, F4 b) {
+            F4 r;
+            for (int i = 0; i < 4; ++i) r.v[i] = a.v[i] < b.v[i] ? a.v[i] : b.v[i];
+            return r;
+        }
+        inline F4 Max(F4 a, F4 b) {
+            F4 r;
+            for (int i = 0; i < 4; ++i) r.v[i] = a.v[i] > b.v[i] ? a.v[i] : b.v[i];
+            return r;
+        }
+        inline int LessEqualMask(F4 a, F4 b) {
+            int m = 0;
+            for (int i = 0; i < 4; ++i) m |= (a.v[i] <= b.v[i]) ? (1 << i) : 0;
+            return m;
+        }
+        inline void Store(float* p, F4 a) {
+            for (int i = 0; i < 4; ++i) p[i] = a.v[i];
+        }
+#endif
+
+        // The ray's splatted constants.
+        struct RayLanes {
+            F4 on[3], of[3], in[3], inf[3];
+            int nr[3], fr[3];
+            explicit RayLanes(const BVHRay& r) {
+                for (int a = 0; a < 3; ++a) {
+                    on[a] = Splat(r.orgNear[a]);
+                    of[a] = Splat(r.orgFar[a]);
+                    in[a] = Splat(r.invNear[a]);
+                    inf[a] = Splat(r.invFar[a]);
+                    nr[a] = r.nearRow[a];
+                    fr[a] = r.farRow[a];
+                }
+            }
+            // Slab test of four boxes against [0, tmax]: bit i set when box i is passed; its entry
+            // distance in tNear[i] (16-byte aligned rows).
+            // Rows of `b` are `stride` floats apart.
+            int Test(const float* b, size_t stride, float tmax, float* tNear) const {
+                const F4 n0 = Mul(Sub(Load(b + nr[0] * stride), on[0]), in[0]);
+                const F4 n1 = Mul(Sub(Load(b + nr[1] * stride), on[1]), in[1]);
+                const F4 n2 = Mul(Sub(Load(b + nr[2] * stride), on[2]), in[2]);
+                const F4 f0 = Mul(Sub(Load(b + fr[0] * stride), of[0]), inf[0]);
+                const F4 f1 = Mul(Sub(Load(b + fr[1] * stride), of[1]), inf[1]);
+                const F4 f2 = Mul(Sub(Load(b + fr[2] * stride), of[2]), inf[2]);
+                const F4 tn = Max(n0, Max(n1, Max(n2, Splat(0.0f))));
+                const F4 tf = Min(f0, Min(f1, Min(f2, Splat(tmax))));
+                Store(tNear, tn);
+                return LessEqualMask(tn, tf);
+            }
+        };
+    }
+
+    template <class Fn, class Pre>
+    bool BVH8::Traverse(const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre) const {
+        if (nodes.empty()) {
+            return false;
+        }
+        struct Entry {
+            int32_t ref;
+            float t;
+        };
+        // Depth is capped at build time (BVH.cpp MaxDepth); each level leaves at most
+        // NodeWidth - 1 entries.
+        constexpr int StackSize = (NodeWidth - 1) * 80 + 8;
+        Entry stack[StackSize];
+        int sp = 0;
+        const BVHDetail::RayLanes lanes(ray);
+        alignas(16) float tn[NodeWidth];
+        int32_t ref = 0;
+        for (;;) {
+            if (ref >= 0) {
+                const Node& node = nodes[static_cast<uint32_t>(ref)];
+                int mask = 0;
+                for (uint32_t h = 0; h < NodeWidth; h += 4) {
+                    mask |= lanes.Test(&node.bounds[0][h], NodeWidth, tmax, tn + h) << h;
+                }
+                if (mask != 0) {
+                    // Near child first: gather the passed lanes, sort by entry, push the farther
+                    // ones farthest first and descend into the nearest.
+                    Entry hit[NodeWidth];
+                    int count = 0;
+                    for (uint32_t i = 0; i < NodeWidth; ++i) {
+                        if (mask & (1 << i)) {
+                            Prefetch(node.child[i]);
+                            if (node.child[i] < 0) {
+                                const uint32_t code = ~static_cast<uint32_t>(node.child[i]);
+                                pre((code >> 3) * 4, code & 7u);
+                            }
+                            Entry e{node.child[i], tn[i]};
+                            int j = count++;
+                            while (j > 0 && hit[j - 1].t < e.t) {  // descending
+                                hit[j] = hit[j - 1];
+                                --j;
+                            }
+                            hit[j] = e;
+                        }
+                    }
+                    for (int i = 0; i < count - 1; ++i) {
+                        stack[sp++] = hit[i];
+                    }
+                    ref = hit[count - 1].ref;
+                    continue;
+                }
+            } else {
+                const uint32_t code = ~static_cast<uint32_t>(ref);
+                const uint32_t leaf = code >> 3;
+                const int mask = lanes.Test(&leaves[leaf].bounds[0][0], 4, tmax, tn);
+                for (int i = 0; i < 4; ++i) {
+                    if ((mask & (1 << i)) && tn[i] <= tmax) {
+                        if (fn(leaf * 4 + static_cast<uint32_t>(i), tmax)) {
+                            return true;
+                        }
+                    }
+                }
+            }
+            // Pop the next entry still within reach.
+            for (;;) {
+                if (sp == 0) {
+                    return false;
+                }
+                const Entry& e = stack[--sp];
+                if (e.t <= tmax) {
+                    ref = e.ref;
+                    break;
+                }
+            }
+        }
+    }
+}

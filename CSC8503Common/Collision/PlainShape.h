@@ -1,0 +1,31 @@
+#pragma once
+#include "Quaternion.h"
+#include "Ray.h"
+#include "Vector3.h"
+
+#include <cstdint>
+
+namespace NCL::CSC8503 {
+    // A volume's values copied at a pose, as plain numbers (48 bytes): what an acceleration
+    // structure keeps next to its tree so that a leaf test reads one cache line instead of the
+    // object, its transform and its volume (CollisionVolume::MakePlainShape makes one). Tested by
+    // RayPlainShapeIntersection with the same primitives as the volume's own Raycast, so both give
+    // bit-identical results. Kinds are primitives, not volume types: several volume types may map
+    // to one, and a type with no plain form is Live (the caller tests the volume itself).
+    struct PlainShape {
+        enum Kind : uint32_t { None = 0, Sphere, Box, OrientedBox, Live };
+
+        Maths::Vector3 position;
+        uint32_t kind = None;
+        Maths::Vector3 halfSizes;       // Box, OrientedBox
+        float radius = 0.0f;            // Sphere
+        Maths::Quaternion orientation;  // OrientedBox
+    };
+    static_assert(sizeof(PlainShape) == 48, "three quarters of a cache line, so a slot can add 16 bytes");
+
+    namespace CollisionDetection {
+        // The primitive test of `shape` (RayPrimitives.h contract). None and Live never hit here.
+        bool RayPlainShapeIntersection(const Ray& r, const PlainShape& shape, RayCollision& collision,
+                                       bool hitFromInside = false);
+    }
+}

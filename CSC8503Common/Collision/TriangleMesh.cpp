@@ -1,0 +1,97 @@
+#include "TriangleMesh.h"
+
+#include "RayPrimitives.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+using namespace NCL::CSC8503;
+using namespace NCL::Maths;
+
+bool TriangleMesh::Create(std::vector<Vector3> vertices, std::vector<std::uint32_t> indices, TriangleMesh& out,
+                          std::string& error) {
+    if (indices.empty() || indices.size() % 3 != 0) {
+        error = "a mesh needs a whole number of triangles (at least one); it has " +
+                std::to_string(indices.size()) + " indices";
+        return false;
+    }
+    for (size_t i = 0; i < vertices.size(); ++i) {
+        if (!vertices[i].IsFinite()) {
+            error = "vertex " + std::to_string(i) + " is not finite";
+            return false;
+        }
+    }
+    for (size_t i = 0; i < indices.size(); ++i) {
+        if (indices[i] >= vertices.size()) {
+            error = "index " + std::to_string(i % 3) + " of triangle " + std::to_string(i / 3) + " is " +
+                    std::to_string(indices[i]) + ", but there are " + std::to_string(vertices.size()) + " vertices";
+            return false;
+        }
+    }
+    out.boundsMin = out.boundsMax = vertices[indices[0]];
+    for (const Vector3& v : vertices) {
+        out.boundsMin = Vector3::Min(out.boundsMin, v);
+        out.boundsMax = Vector3::Max(out.boundsMax, v);
+    }
+    out.vertices = std::move(vertices);
+    out.indices = std::move(indices);
+
+    // Each triangle's box, grown by 16 ulps of the mesh's magnitude so that no hit the triangle
+    // test reports (rounded a few ulps) lies outside it; the same margin is given to every ray.
+    const Vector3 extent = Vector3::Max(Vector3::Abs(out.boundsMin), Vector3::Abs(out.boundsMax));
+    out.boxGrowth = 16.0f * std::numeric_limits<float>::epsilon() * std::max({extent.x, extent.y, extent.z}) + 1e-30f;
+    std::vector<CSC8503::BVHBox> boxes(out.TriangleCount());
+    for (size_t t = 0; t < boxes.size(); ++t) {
+        const Vector3& a = out.vertices[out.indices[3 * t]];
+        const Vector3& b = out.vertices[out.indices[3 * t + 1]];
+        const Vector3& c = out.vertices[out.indices[3 * t + 2]];
+        const Vector3 lo = Vector3::Min(a, Vector3::Min(b, c));
+        const Vector3 hi = Vector3::Max(a, Vector3::Max(b, c));
+        for (int k = 0; k < 3; ++k) {
+            boxes[t].min[k] = lo[k] - out.boxGrowth;
+            boxes[t].max[k] = hi[k] + out.boxGrowth;
+        }
+    }
+    out.tree.Build(boxes, out.slotTriangle);
+    return true;
+}
+
+bool TriangleMesh::RaycastLocal(const Ray& localRay, RayCollision& collision, bool cullBackFaces) const {
+    if (!localRay.IsValid() || tree.IsEmpty() || !(collision.rayDistance >= 0.0f)) {
+        return false;
+    }
+    const Vector3& o = localRay.GetPosition();
+    const Vector3& d = localRay.GetDirection();
+    const float origin[3] = {o.x, o.y, o.z};
+    const float direction[3] = {d.x, d.y, d.z};
+    const float margin = boxGrowth + 16.0f * std::numeric_limits<float>::epsilon() *
+                                         std::max({std::fabs(o.x), std::fabs(o.y), std::fabs(o.z)});
+    const CSC8503::BVHRay ray = CSC8503::BVHRay::Make(origin, direction, margin);
+    bool hit = false;
+    float tmax = collision.rayDistance;
+    tree.Traverse(ray, tmax, [&](std::uint32_t slot, float& t) {
+        const std::uint32_t tri = slotTriangle[slot];
+        if (tri != CSC8503::BVH8::NoPrimitive &&
+            CSC8503::CollisionDetection::RayTriangleIntersection(localRay, vertices[indices[3 * tri]],
+                                                                 vertices[indices[3 * tri + 1]],
+                                                                 vertices[indices[3 * tri + 2]], collision,
+                                                                 cullBackFaces)) {
+            hit = true;
+            t = collision.rayDistance;  // boxes beyond the nearest hit so far are skipped
+        }
+        return false;
+    });
+    return hit;
+}
+
+bool TriangleMesh::RaycastLocalExhaustive(const Ray& localRay, RayCollision& collision, bool cullBackFaces) const {
+    // Closest hit in/out: each hit shrinks collision.rayDistance, so later triangles must be nearer.
+    bool hit = false;
+    for (size_t i = 0; i + 2 < indices.size(); i += 3) {
+        hit |= CSC8503::CollisionDetection::RayTriangleIntersection(
+            localRay, vertices[indices[i]], vertices[indices[i + 1]], vertices[indices[i + 2]], collision,
+            cullBackFaces);
+    }
+    return hit;
+}

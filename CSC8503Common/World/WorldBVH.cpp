@@ -1,0 +1,294 @@
+#include "WorldBVH.h"
+
+#include "GameObject.h"
+#include "WorldBounds.h"
+
+#include <algorithm>
+
+using namespace NCL::CSC8503;
+
+WorldBVH::Tracking& WorldBVH::Track(const GameObject& o) {
+    const uint32_t h = o.GetWorldHandle();
+    if (h >= tracking.size()) {
+        tracking.resize(static_cast<size_t>(h) + 1);
+    }
+    return tracking[h];
+}
+
+// ---- Bookkeeping ------------------------------------------------------------------------------
+
+void WorldBVH::Place(GameObject& o, Where w, uint32_t index) {
+    Tracking& t = Track(o);
+    t.where = w;
+    t.index = index;
+    t.dirty = false;
+}
+
+void WorldBVH::PushDelta(GameObject& o) {
+    Place(o, Delta, static_cast<uint32_t>(deltaSlots.size()));
+    deltaSlots.push_back(&o);
+    ++deltaLive;
+    deltaChanged = true;
+}
+
+void WorldBVH::PushAlways(GameObject& o) {
+    Place(o, Always, static_cast<uint32_t>(always.size()));
+    always.push_back(&o);
+}
+
+void WorldBVH::Detach(GameObject& o) {
+    Tracking& t = Track(o);
+    switch (t.where) {
+        case Main:
+            mainSlots[t.index] = SlotShape{};
+            mainTree.SetPrimitiveBox(t.index, BVHBox::Empty());
+            --mainLive;
+            ++mainRemoved;
+            break;
+        case Delta:
+            deltaSlots[t.index] = nullptr;
+            if (t.index < deltaShapes.size()) {
+                deltaShapes[t.index] = SlotShape{};
+            }
+            --deltaLive;
+            deltaChanged = true;
+            break;
+        case Always: {
+            GameObject* last = always.back();
+            always[t.index] = last;
+            Track(*last).index = t.index;
+            always.pop_back();
+            break;
+        }
+        default:
+            break;
+    }
+    t.where = None;
+    t.dirty = false;
+}
+
+void WorldBVH::Add(GameObject& o) {
+    Detach(o);  // a no-op unless it was registered already
+    PushDelta(o);
+    needsUpdate.store(true, std::memory_order_release);
+}
+
+void WorldBVH::Remove(GameObject& o) {
+    if (Track(o).where == None) {
+        return;
+    }
+    Detach(o);
+    needsUpdate.store(true, std::memory_order_release);
+}
+
+void WorldBVH::Clear() {
+    tracking.clear();
+    mainTree.Clear();
+    deltaTree.Clear();
+    mainSlots.clear();
+    deltaSlots.clear();
+    deltaShapes.clear();
+    always.clear();
+    dirtyMain.clear();
+    mainLive = mainRemoved = deltaLive = refitsSinceCheck = 0;
+    deltaChanged = false;
+    needsUpdate.store(false, std::memory_order_release);
+}
+
+void WorldBVH::MarkDirty(GameObject& o) {
+    Tracking& t = Track(o);
+    switch (t.where) {
+        case Main:
+            if (!t.dirty) {
+                t.dirty = true;
+                dirtyMain.push_back(t.index);
+            }
+            break;
+        case Delta:
+            deltaChanged = true;
+            break;
+        case Always:
+        case Parked: {
+            BVHBox box;
+            const BoundsKind kind = ObjectWorldBox(o, box);
+            if ((t.where == Always && kind == BoundsKind::Unbounded) ||
+                (t.where == Parked && kind == BoundsKind::Empty)) {
+                return;  // still where it belongs
+            }
+            Detach(o);
+            PushDelta(o);
+            break;
+        }
+        default:
+            return;
+    }
+    needsUpdate.store(true, std::memory_order_release);
+}
+
+// ---- Building and refitting ---------------------------------------------------------------------
+
+void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects) {
+    scratchBoxes.clear();
+    scratchObjects.clear();
+    scratchShapes.clear();
+    scratchBoxes.reserve(objects.size());
+    scratchObjects.reserve(objects.size());
+    scratchShapes.reserve(objects.size());
+    always.clear();
+    for (const auto& p : objects) {
+        GameObject& o = *p;
+        BVHBox box;
+        switch (ObjectWorldBox(o, box)) {
+            case BoundsKind::Finite:
+                scratchBoxes.push_back(box);
+                scratchObjects.push_back(&o);
+                scratchShapes.push_back(MakeSlot(o));
+                break;
+            case BoundsKind::Unbounded:
+                PushAlways(o);
+                break;
+            case BoundsKind::Empty:
+                Place(o, Parked, 0);
+                break;
+        }
+    }
+    mainTree.Build(scratchBoxes, scratchOrder);
+    // The objects are read and written in input (world-ID, usually allocation) order, the copies
+    // permuted into slot order from the scratch array: no pass chases objects in slot order.
+    mainSlots.resize(scratchOrder.size());
+    scratchSlotOf.resize(scratchObjects.size());
+    for (size_t s = 0; s < scratchOrder.size(); ++s) {
+        const uint32_t i = scratchOrder[s];
+        if (i != BVH8::NoPrimitive) {
+            mainSlots[s] = scratchShapes[i];
+            scratchSlotOf[i] = static_cast<uint32_t>(s);
+        } else {
+            mainSlots[s] = SlotShape{};
+        }
+    }
+    for (size_t i = 0; i < scratchObjects.size(); ++i) {
+        Place(*scratchObjects[i], Main, scratchSlotOf[i]);
+    }
+    mainLive = scratchObjects.size();
+    // The scratch arrays are only needed again at the next rebuild.
+    std::vector<SlotShape>().swap(scratchShapes);
+    std::vector<uint32_t>().swap(scratchSlotOf);
+    std::vector<BVHBox>().swap(scratchBoxes);
+    std::vector<GameObject*>().swap(scratchObjects);
+    std::vector<uint32_t>().swap(scratchOrder);
+    mainRemoved = 0;
+    deltaTree.Clear();
+    std::vector<GameObject*>().swap(deltaSlots);  // may have held every object added since the last build
+    deltaShapes.clear();
+    deltaLive = 0;
+    deltaChanged = false;
+    dirtyMain.clear();
+    refitsSinceCheck = 0;
+    ++fullBuilds;
+}
+
+void WorldBVH::RebuildDelta() {
+    scratchBoxes.clear();
+    scratchObjects.clear();
+    for (GameObject* o : deltaSlots) {
+        if (!o) {
+            continue;
+        }
+        BVHBox box;
+        switch (ObjectWorldBox(*o, box)) {
+            case BoundsKind::Finite:
+                scratchBoxes.push_back(box);
+                scratchObjects.push_back(o);
+                break;
+            case BoundsKind::Unbounded:
+                PushAlways(*o);
+                break;
+            case BoundsKind::Empty:
+                Place(*o, Parked, 0);
+                break;
+        }
+    }
+    deltaTree.Build(scratchBoxes, scratchOrder);
+    deltaSlots.assign(scratchOrder.size(), nullptr);
+    deltaShapes.assign(scratchOrder.size(), SlotShape{});
+    for (size_t s = 0; s < scratchOrder.size(); ++s) {
+        if (scratchOrder[s] != BVH8::NoPrimitive) {
+            GameObject* o = scratchObjects[scratchOrder[s]];
+            deltaSlots[s] = o;
+            deltaShapes[s] = MakeSlot(*o);
+            Place(*o, Delta, static_cast<uint32_t>(s));
+        }
+    }
+    deltaLive = scratchObjects.size();
+    deltaChanged = false;
+}
+
+void WorldBVH::Update(std::span<const std::unique_ptr<GameObject>> objects) {
+    for (const uint32_t slot : dirtyMain) {
+        GameObject* o = mainSlots[slot].object;
+        if (!o) {
+            continue;  // removed since
+        }
+        Track(*o).dirty = false;
+        BVHBox box;
+        switch (ObjectWorldBox(*o, box)) {
+            case BoundsKind::Finite:
+                mainTree.SetPrimitiveBox(slot, box);
+                mainSlots[slot] = MakeSlot(*o);
+                break;
+            case BoundsKind::Empty:
+                mainTree.SetPrimitiveBox(slot, BVHBox::Empty());  // stays, unhittable, until a rebuild
+                mainSlots[slot] = MakeSlot(*o);
+                break;
+            case BoundsKind::Unbounded:
+                Detach(*o);
+                PushAlways(*o);
+                break;
+        }
+        ++refitsSinceCheck;
+        ++refitCount;
+    }
+    dirtyMain.clear();
+    mainTree.Refit();
+
+    const size_t live = mainLive + deltaLive;
+    bool full = (mainLive == 0 && deltaLive > 0) || deltaLive > std::max<size_t>(64, live / 16) ||
+                mainRemoved > std::max<size_t>(64, (mainLive + mainRemoved) / 4);
+    if (!full && refitsSinceCheck >= std::max<size_t>(64, mainLive / 8)) {
+        refitsSinceCheck = 0;
+        full = mainTree.SAHCost() > 1.6f * mainTree.BuiltSAHCost();
+    }
+    if (full) {
+        FullRebuild(objects);
+    } else if (deltaChanged) {
+        RebuildDelta();
+    }
+    needsUpdate.store(false, std::memory_order_release);
+}
+
+void WorldBVH::RefreshFilters(GameObject& o) {
+    const Tracking& t = Track(o);
+    if (t.where == Main) {
+        CopyFilters(o, mainSlots[t.index]);
+    } else if (t.where == Delta && t.index < deltaShapes.size() && deltaShapes[t.index].object == &o) {
+        CopyFilters(o, deltaShapes[t.index]);
+    }
+}
+
+WorldBVH::Stats WorldBVH::GetStats() const {
+    Stats s;
+    s.mainObjects = mainLive;
+    s.deltaObjects = deltaLive;
+    s.alwaysObjects = always.size();
+    s.nodes = mainTree.NodeCount() + deltaTree.NodeCount();
+    s.treeBytes = mainTree.MemoryBytes() + deltaTree.MemoryBytes() + dirtyMain.capacity() * sizeof(uint32_t);
+    s.slotBytes = (mainSlots.capacity() + deltaShapes.capacity()) * sizeof(SlotShape) +
+                  (deltaSlots.capacity() + always.capacity()) * sizeof(GameObject*) +
+                  tracking.capacity() * sizeof(Tracking);
+    s.bytes = s.treeBytes + s.slotBytes;
+    s.sahCost = mainTree.SAHCost();
+    s.builtSahCost = mainTree.BuiltSAHCost();
+    s.fullBuilds = fullBuilds;
+    s.refits = refitCount;
+    return s;
+}

@@ -1,0 +1,155 @@
+#pragma once
+// The ray acceleration structure behind GameWorld's queries: a BVH8 (BVH.h) over the world-space
+// bounds of the objects (WorldBounds.h), kept current as they change. Its jobs are split by file:
+// WorldBounds.cpp (the boxes and ray margins), WorldBVH.cpp (tracking and building),
+// WorldBVHQuery.cpp (traversal into the collectors of RayCollectors.h).
+//
+// Where an object lives (its entry in the tracking table, indexed by the object's dense world
+// handle, as Jolt's broad phase keeps a TrackingVector by body index; the object never sees it):
+//  - Main: a slot of the main tree (built over every object at the last full rebuild);
+//  - Delta: a slot of a small second tree over the objects added (or changed out of Parked or
+//    Always) since then, rebuilt whenever its set changes;
+//  - Always: objects whose bounds cannot be boxed (non-finite or negative sizes or transform, or a
+//    volume type without bounds): tested by every ray, as the exhaustive loop would;
+//  - Parked: objects without a volume, which no ray can hit (the next change moves them to Delta).
+// Changes arrive through MarkDirty and RefreshFilters (GameWorld forwards the objects'
+// observer calls), Add, Remove and Clear; Update() then refits the dirty main slots, rebuilds the
+// delta tree, and rebuilds everything when the main tree has degraded (SAH cost past 1.6x its
+// build's) or too much lives outside it (delta past max(64, n/16) objects, removed slots past n/4).
+//
+// Exactness: every primitive test is the volume's own test, on the slot's plain-number copy of
+// the object's values (PlainShape.h, tested with the same primitives as the volume's Raycast) or
+// on the live object (Live shapes), so hits are bit-identical to GameWorld::RaycastExhaustive.
+// The boxes only prune, and are grown so that they never prune a hit the shape test would report
+// (WorldBounds.h).
+//
+// Threads: the query functions are const and touch nothing shared; Update() is not, and must not
+// run while another thread queries (GameWorld serialises its lazy updates with a mutex).
+#include "BVH.h"
+#include "PlainShape.h"
+#include "Ray.h"
+#include "RaycastSettings.h"
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace NCL::CSC8503 {
+    class GameObject;
+
+    class WorldBVH {
+    public:
+        struct Stats {
+            size_t mainObjects = 0;
+            size_t deltaObjects = 0;
+            size_t alwaysObjects = 0;
+            size_t nodes = 0;
+            size_t bytes = 0;       // treeBytes + slotBytes
+            size_t treeBytes = 0;   // both trees: nodes, leaf boxes, parent links, refit bookkeeping
+            size_t slotBytes = 0;   // per-slot shape copies (64 B each, padding slots included), object lists, tracking
+            float sahCost = 0.0f;
+            float builtSahCost = 0.0f;
+            uint64_t fullBuilds = 0;
+            uint64_t refits = 0;
+        };
+
+        WorldBVH() = default;
+        WorldBVH(const WorldBVH&) = delete;
+        WorldBVH& operator=(const WorldBVH&) = delete;
+
+        // Registers an object just added to the world (it goes to the delta set). Its world
+        // handle (GameObject::GetWorldHandle) indexes the tracking table and must be unique among
+        // the registered objects.
+        void Add(GameObject& o);
+        // Unregisters it; the object may then be deleted.
+        void Remove(GameObject& o);
+        // Unregisters every object and empties.
+        void Clear();
+        // The object's bounds may have changed.
+        void MarkDirty(GameObject& o);
+        // The object's active flag, layer or world ID changed: its slot copy is updated now.
+        void RefreshFilters(GameObject& o);
+
+        bool NeedsUpdate() const { return needsUpdate.load(std::memory_order_acquire); }
+        // Brings the trees up to date. `objects` is every object of the world in world-ID order
+        // (the order full rebuilds take them in).
+        void Update(std::span<const std::unique_ptr<GameObject>> objects);
+
+        // The queries, on an up-to-date structure; contracts as GameWorld's. The ray is valid and
+        // settings.maxDistance >= 0 (GameWorld checks).
+        bool Closest(const Ray& r, const RaycastSettings& settings, RayCollision& closest) const;
+        bool Any(const Ray& r, const RaycastSettings& settings, RayCollision& hit) const;
+        // Appends every hit, sorted by (distance, world ID).
+        void All(const Ray& r, const RaycastSettings& settings, std::vector<RayCollision>& hits) const;
+
+        Stats GetStats() const;
+
+    private:
+        enum Where : uint8_t { None = 0, Main = 1, Delta = 2, Always = 3, Parked = 4 };
+
+        // The structure's bookkeeping of one object, by world handle.
+        struct Tracking {
+            uint32_t index = 0;  // slot in the main or delta tree, or position in `always`
+            Where where = None;
+            bool dirty = false;  // a main slot queued in dirtyMain
+        };
+
+        // What a leaf test needs of one slot's object, copied from it whenever it changes (applied
+        // by Update()), stored in slot order next to the tree so that a test reads one cache line
+        // instead of the object, its Transform and its volume: the volume's plain shape, and the
+        // filtered values, refreshed at once by RefreshFilters: the active flag and the layer as
+        // one mask (0 when inactive) and the world ID for tie-breaking. The ignore list compares
+        // the object pointer.
+        struct alignas(64) SlotShape {
+            PlainShape shape;
+            GameObject* object = nullptr;  // nullptr for padding or removed
+            uint32_t filterBits = 0;  // LayerBit(layer) when active, else 0
+            int32_t worldID = -1;
+        };
+        static_assert(sizeof(SlotShape) == 64, "one cache line per slot");
+        static void CopyFilters(const GameObject& o, SlotShape& s);
+        static SlotShape MakeSlot(const GameObject& o);
+        static bool TestSlot(const Ray& r, const SlotShape& s, RayCollision& c, bool hitFromInside);
+
+        Tracking& Track(const GameObject& o);
+        void FullRebuild(std::span<const std::unique_ptr<GameObject>> objects);
+        void RebuildDelta();
+        void Detach(GameObject& o);  // takes the object out of wherever it lives
+        void Place(GameObject& o, Where w, uint32_t index);
+        void PushDelta(GameObject& o);
+        void PushAlways(GameObject& o);
+
+        // Walks every slot the ray may hit, calling visit(slot, tmax) (returns true to stop).
+        template <class VisitFn>
+        bool Visit(const Ray& r, float& tmax, VisitFn&& visit) const;
+        // The one traversal of every query: filters, tests and hands hits to the collector.
+        template <class Collector>
+        void Collect(const Ray& r, const RaycastSettings& settings, Collector& collector) const;
+
+        std::vector<Tracking> tracking;  // by world handle
+        BVH8 mainTree;
+        std::vector<SlotShape> mainSlots;  // slot -> shape and object; object nullptr for padding or removed
+        BVH8 deltaTree;
+        std::vector<GameObject*> deltaSlots;  // slot -> object (after the last delta build) then new ones
+        std::vector<SlotShape> deltaShapes;   // slot -> shape, as of the last delta build
+        std::vector<GameObject*> always;
+        std::vector<uint32_t> dirtyMain;      // main slots whose object changed
+
+        size_t mainLive = 0;
+        size_t mainRemoved = 0;
+        size_t deltaLive = 0;
+        size_t refitsSinceCheck = 0;
+        bool deltaChanged = false;
+        uint64_t fullBuilds = 0;
+        uint64_t refitCount = 0;
+        std::atomic<bool> needsUpdate{false};
+
+        std::vector<BVHBox> scratchBoxes;
+        std::vector<GameObject*> scratchObjects;
+        std::vector<uint32_t> scratchOrder;
+        std::vector<SlotShape> scratchShapes;
+        std::vector<uint32_t> scratchSlotOf;
+    };
+}

@@ -1,0 +1,58 @@
+#include "WorldBounds.h"
+
+#include "CollisionVolume.h"
+#include "GameObject.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+using namespace NCL::CSC8503;
+using namespace NCL::Maths;
+
+namespace {
+    constexpr float Eps = std::numeric_limits<float>::epsilon();
+    // Growth of every box, relative to the magnitude of its coordinates, and of every ray's margin,
+    // relative to its origin's. The shape tests round at most a few ulps of those magnitudes per
+    // operation (the ray moved into the body frame, products and square roots on the way); 16 ulps
+    // on each side covers them with room to spare, and an absolute floor covers boxes at 0.
+    constexpr float BoxGrowth = 16.0f * Eps;
+    constexpr float AbsoluteFloor = 1e-30f;
+
+    bool Finite(const Vector3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+}
+
+BoundsKind NCL::CSC8503::ObjectWorldBox(const GameObject& o, BVHBox& box) {
+    const CollisionVolume* v = o.GetBoundingVolume();
+    if (!v) {
+        return BoundsKind::Empty;
+    }
+    VolumeBounds b;
+    if (!v->WorldBounds(o.GetConstTransform(), b)) {
+        return BoundsKind::Unbounded;
+    }
+    const Vector3& c = b.centre;
+    const Vector3& e = b.halfExtents;
+    if (!Finite(c) || !Finite(e)) {
+        return BoundsKind::Unbounded;
+    }
+    const float magnitude = std::max({std::fabs(c.x), std::fabs(c.y), std::fabs(c.z)}) + std::max({e.x, e.y, e.z});
+    const float grow = BoxGrowth * magnitude + AbsoluteFloor;
+    for (int a = 0; a < 3; ++a) {
+        box.min[a] = (c[a] - e[a]) - grow;
+        box.max[a] = (c[a] + e[a]) + grow;
+    }
+    if (!std::isfinite(box.min[0] + box.min[1] + box.min[2] + box.max[0] + box.max[1] + box.max[2])) {
+        return BoundsKind::Unbounded;
+    }
+    return BoundsKind::Finite;
+}
+
+BVHRay NCL::CSC8503::PrepareWorldRay(const Ray& r) {
+    const Vector3& p = r.GetPosition();
+    const Vector3& d = r.GetDirection();
+    const float origin[3] = {p.x, p.y, p.z};
+    const float dir[3] = {d.x, d.y, d.z};
+    const float margin = BoxGrowth * std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}) + AbsoluteFloor;
+    return BVHRay::Make(origin, dir, margin);
+}
