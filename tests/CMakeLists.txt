@@ -20,8 +20,8 @@ foreach(area Maths Collision World Rendering Script Game)
 endforeach()
 
 # Robustness: the fuzz targets' replay test, and the demo's exit codes and hostile inputs run
-# through the real executable (tests/robustness/).
-foreach(area fuzz robustness)
+# through the real executable (tests/robustness/); the include-layering check (tests/layering/).
+foreach(area fuzz robustness layering)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
         add_subdirectory(${area})
     endif()

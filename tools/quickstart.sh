@@ -2,7 +2,8 @@
 # Set up, build and run, from a fresh Debian 12 machine.
 #   tools/quickstart.sh demo   installs what is missing, builds, runs the demo on its default
 #                              script (Assets/Scripts/demo.txt), writing PNGs and events.jsonl to out/
-#   tools/quickstart.sh test   installs what is missing, builds, runs the whole test suite
+#   tools/quickstart.sh test   installs what is missing, builds, runs the whole test suite; a test
+#                              that skips fails the run unless tests/skip-allowlist.txt says why
 # Installs with apt when run as root; otherwise prints the exact apt line and exits 3.
 # With CI=true it builds the "ci" preset (warnings are errors), else "default".
 # Exit codes: 0 success; 2 bad usage; 3 packages missing and not root; else the failing step's code.
@@ -17,6 +18,7 @@ esac
 
 packages=(
     build-essential cmake ninja-build pkg-config
+    python3   # tools/check_layers.py (CTest: Layering.*)
     libgtest-dev libglm-dev
     libstb-dev zlib1g-dev libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
     libcli11-dev nlohmann-json3-dev libtinyobjloader-dev
@@ -47,7 +49,13 @@ cmake --build --preset "$preset"
 if [ "$mode" = demo ]; then
     "build/$preset/CSC8503/csc8503-demo" Assets/Scripts/demo.txt --out out
 else
-    # The packages above include Mesa, so GL tests must run: a missing backend fails, not skips.
-    export NCL_TEST_REQUIRE_GL=${NCL_TEST_REQUIRE_GL-egl-surfaceless,osmesa}
-    ctest --preset "$preset" --parallel "$(nproc)"
+    # The packages above include Mesa, so GL tests must run: the test presets set
+    # NCL_TEST_REQUIRE_GL=egl-surfaceless,osmesa (a missing backend fails, not skips), and any
+    # test that still skips or does not run fails the step unless tests/skip-allowlist.txt says why.
+    junit="$PWD/build/$preset/ctest-junit.xml"
+    rm -f "$junit"
+    status=0
+    ctest --preset "$preset" --parallel "$(nproc)" --output-junit "$junit" || status=$?
+    python3 tools/check_skips.py "$junit" || { skips=$?; [ "$status" -ne 0 ] || status=$skips; }
+    exit "$status"
 fi

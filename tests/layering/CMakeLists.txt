@@ -52,7 +52,7 @@ layering_expect(FixtureReadmeMatches 0 "good/README.md: layering section is up t
     ARGS --root ${LAYERING_FIXTURES}/good --check-readme ${LAYERING_FIXTURES}/good/README.md)
 layering_expect(StaleReadmeFails 1
     "good/README.stale.md: layering section differs from tools/check_layers.py --markdown"
-    "[+][|] Maths [|] .CSC8503Common/Maths/. [|] nothing [|] 3 [|] 6 [|]"
+    "[+][|] Collision [|] .CSC8503Common/Collision/. [|] Maths [|] 3 [|]"
     ARGS --root ${LAYERING_FIXTURES}/good --check-readme ${LAYERING_FIXTURES}/good/README.stale.md)
 layering_expect(BadRootFails 2 "check_layers: .*/missing: not a directory"
     ARGS --root ${LAYERING_FIXTURES}/missing)
