@@ -10,10 +10,11 @@ using namespace NCL::CSC8503;
 namespace {
     constexpr float Inf = std::numeric_limits<float>::infinity();
     constexpr int Bins = 16;
-    // Past this depth splits are medians, so the depth stays below BVH8::Traverse's stack bound
-    // (NodeWidth - 1 entries per level, 80 levels): 40 SAH levels plus at most 32 median levels,
+    // Past this depth splits are medians, so the depth stays below BVH8::MaxDepth (Traverse's
+    // stack bound, NodeWidth - 1 entries per level): 40 SAH levels plus at most 32 median levels,
     // each of which at least halves a range (a node's first split halves its whole range).
     constexpr int MaxSAHDepth = 40;
+    static_assert(MaxSAHDepth + 32 <= BVH8::MaxDepth, "the build must stay within the traversal stack");
 
     uint32_t Blocks(uint32_t n) { return (n + BVH8::LeafSize - 1) / BVH8::LeafSize; }
 

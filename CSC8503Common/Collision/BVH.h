@@ -26,9 +26,11 @@
 // overlaps the segment [0, tmax] of the ray as computed in floating point with the far distances
 // rounded up (Ize, "Robust BVH Ray Traversal", JCGT 2013: the far inverse direction scaled by
 // 1 + 2 gamma(3)). Callers add their own tolerance for their primitive tests to the boxes.
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #if defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
@@ -80,8 +82,22 @@ namespace NCL::CSC8503 {
             uint32_t pad[7];
         };
         static_assert(NodeWidth % 4 == 0 && NodeWidth <= 8, "lanes are tested four at a time; lane codes hold 3 bits");
+        static_assert(sizeof(Node) == 256, "four cache lines: bounds (3), children and parent (1)");
         struct alignas(32) Leaf {
             float bounds[6][4];  // the primitives' boxes, as Node::bounds
+        };
+        static_assert(sizeof(Leaf) == 96, "a leaf block is a line and a half");
+
+        // Deepest tree Traverse's fixed stack holds (NodeWidth - 1 entries per level); the build
+        // keeps every tree within it (BVH.cpp: SAH splits, then medians).
+        static constexpr int MaxDepth = 80;
+
+        // What one traversal did (TraverseCounted): nodes whose children were box-tested, leaf
+        // blocks box-tested, and primitive slots handed to the callback.
+        struct TraversalCounters {
+            uint32_t nodes = 0;
+            uint32_t leaves = 0;
+            uint32_t primitives = 0;
         };
 
         // Builds over boxes[0..n). Empty boxes are allowed (they are never hit) but cost a slot;
@@ -109,6 +125,17 @@ namespace NCL::CSC8503 {
         // Bytes held by the tree (nodes, leaf blocks, parent links, bookkeeping).
         size_t MemoryBytes() const;
         size_t NodeCount() const { return nodes.size(); }
+        size_t LeafCount() const { return leaves.size(); }
+
+        // Checks the structure (Box2D's b2DynamicTree_Validate): nodes in pre-order with parent
+        // links that point back, every lane's box holding its child's boxes, every leaf block
+        // reached by exactly one lane, lanes without a child empty, depth within MaxDepth, no
+        // refit pending. True when all hold; otherwise false with the first failure in `error`.
+        // Meant for tests and debugging, after Build() or Refit().
+        bool Validate(std::string& error) const;
+        // Node levels on the deepest path: 1 when the root's children are all leaf blocks, 0 when
+        // empty.
+        int Depth() const;
 
         // Visits, nearest box first, every primitive slot whose box the ray passes within
         // [0, tmax]: fn(uint32_t slot, float& tmax) -> bool. The callback may shrink tmax (closest
@@ -123,9 +150,19 @@ namespace NCL::CSC8503 {
         // soon as the ray passes the block's box in its parent (before the block is tested), so
         // that the caller can start loading the slots' data.
         template <class Fn, class Pre>
-        bool Traverse(const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre) const;
+        bool Traverse(const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre) const {
+            return TraverseImpl<false>(ray, tmax, fn, pre, nullptr);
+        }
+        // As Traverse, adding what it did to `counters` (so a test can assert pruning).
+        template <class Fn>
+        bool TraverseCounted(const BVHRay& ray, float& tmax, Fn&& fn, TraversalCounters& counters) const {
+            return TraverseImpl<true>(ray, tmax, fn, [](uint32_t, uint32_t) {}, &counters);
+        }
 
     private:
+        template <bool Count, class Fn, class Pre>
+        bool TraverseImpl(const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre, TraversalCounters* counters) const;
+
         struct BuildState;
         int32_t BuildNode(BuildState& s, uint32_t begin, uint32_t end, const BVHBox& bounds, uint32_t parentCode,
                           int depth);
@@ -235,8 +272,8 @@ namespace NCL::CSC8503 {
         };
     }
 
-    template <class Fn, class Pre>
-    bool BVH8::Traverse(const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre) const {
+    template <bool Count, class Fn, class Pre>
+    bool BVH8::TraverseImpl(const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre, TraversalCounters* counters) const {
         if (nodes.empty()) {
             return false;
         }
@@ -244,9 +281,8 @@ namespace NCL::CSC8503 {
             int32_t ref;
             float t;
         };
-        // Depth is capped at build time (BVH.cpp MaxDepth); each level leaves at most
-        // NodeWidth - 1 entries.
-        constexpr int StackSize = (NodeWidth - 1) * 80 + 8;
+        // Depth is capped at build time (MaxDepth); each level leaves at most NodeWidth - 1 entries.
+        constexpr int StackSize = (NodeWidth - 1) * MaxDepth + 8;
         Entry stack[StackSize];
         int sp = 0;
         const BVHDetail::RayLanes lanes(ray);
@@ -255,6 +291,9 @@ namespace NCL::CSC8503 {
         for (;;) {
             if (ref >= 0) {
                 const Node& node = nodes[static_cast<uint32_t>(ref)];
+                if constexpr (Count) {
+                    ++counters->nodes;
+                }
                 int mask = 0;
                 for (uint32_t h = 0; h < NodeWidth; h += 4) {
                     mask |= lanes.Test(&node.bounds[0][h], NodeWidth, tmax, tn + h) << h;
@@ -280,6 +319,7 @@ namespace NCL::CSC8503 {
                             hit[j] = e;
                         }
                     }
+                    assert(sp + count - 1 <= StackSize && "deeper than the build allows (MaxDepth)");
                     for (int i = 0; i < count - 1; ++i) {
                         stack[sp++] = hit[i];
                     }
@@ -290,8 +330,14 @@ namespace NCL::CSC8503 {
                 const uint32_t code = ~static_cast<uint32_t>(ref);
                 const uint32_t leaf = code >> 3;
                 const int mask = lanes.Test(&leaves[leaf].bounds[0][0], 4, tmax, tn);
+                if constexpr (Count) {
+                    ++counters->leaves;
+                }
                 for (int i = 0; i < 4; ++i) {
                     if ((mask & (1 << i)) && tn[i] <= tmax) {
+                        if constexpr (Count) {
+                            ++counters->primitives;
+                        }
                         if (fn(leaf * 4 + static_cast<uint32_t>(i), tmax)) {
                             return true;
                         }

@@ -4,6 +4,7 @@
 add_library(CSC8503Collision STATIC
     AABBVolume.cpp
     BVH.cpp
+    BVHValidate.cpp
     CapsuleVolume.cpp
     CollisionVolume.cpp
     MeshVolume.cpp

@@ -1,4 +1,5 @@
 ncl_add_test_area(CollisionTests
+    BVHTests.cpp
     SevenRayPatternTests.cpp
     RayBoxTests.cpp
     RayOBBTests.cpp

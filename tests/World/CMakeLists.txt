@@ -2,6 +2,7 @@ ncl_add_test_area(WorldTests
     CameraRayTests.cpp
     GameWorldTests.cpp
     LayerFilterTests.cpp
+    RayCollectorsTests.cpp
     MouseRayPickTests.cpp
     TransformTests.cpp
     TutorialRaycastTests.cpp
