@@ -16,9 +16,7 @@ target_compile_options(ncl_warnings INTERFACE -Wall -Wextra -Wpedantic
     $<$<BOOL:${NCL_WARNINGS_AS_ERRORS}>:-Werror>)
 
 add_subdirectory(CSC8503Common)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Plugins/OpenGLRendering/CMakeLists.txt)
-    add_subdirectory(Plugins/OpenGLRendering)
-endif()
+add_subdirectory(Plugins)
 add_subdirectory(CSC8503)
 
 if(NCL_BUILD_TESTS)

@@ -3,7 +3,7 @@
 // demo runs so that long scripts stay in bounded memory. Each line goes out in one write(2) on
 // a file opened with O_APPEND, so a run killed part-way leaves only whole lines behind.
 #include "RayEvent.h"
-#include "RenderStatus.h"
+#include "Status.h"
 
 #include <cstddef>
 #include <filesystem>

@@ -42,7 +42,7 @@
 #include "OGLMesh.h"
 #include "OGLShader.h"
 #include "OGLTexture.h"
-#include "RenderStatus.h"
+#include "Status.h"
 #include "TutorialGame.h"
 
 #ifndef NCL_ASSET_DIR

@@ -2,7 +2,7 @@
 #include <cstddef>
 #include <filesystem>
 
-#include "RenderStatus.h"
+#include "Status.h"
 
 namespace NCL::Rendering {
     // Writes `size` bytes to `path` so that a reader sees either the old file or the complete new

@@ -9,7 +9,7 @@
 #include <filesystem>
 
 #include "Image.h"
-#include "RenderStatus.h"
+#include "Status.h"
 
 namespace NCL::Rendering {
     constexpr int MaxDecodedImageSide = 16384;                   // the largest window side

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "Image.h"
-#include "RenderStatus.h"
+#include "Status.h"
 
 namespace NCL::Rendering {
     struct PNGOptions {

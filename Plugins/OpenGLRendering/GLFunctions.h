@@ -12,7 +12,7 @@
 #endif
 #include <GL/glcorearb.h>
 
-#include "RenderStatus.h"
+#include "Status.h"
 
 // X(type, name): OpenGL 3.3 core, required.
 #define NCL_GL_REQUIRED_FUNCTIONS(X)                                  \

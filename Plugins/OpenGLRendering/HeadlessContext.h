@@ -29,7 +29,7 @@
 #include <string_view>
 
 #include "GLFunctions.h"
-#include "RenderStatus.h"
+#include "Status.h"
 
 namespace NCL::Rendering {
     enum class GLBackend { Auto, EGLDevice, EGLSurfaceless, OSMesa };

@@ -6,7 +6,7 @@
 #include "HeadlessContext.h"
 #include "Image.h"
 #include "OffscreenFramebuffer.h"
-#include "RenderStatus.h"
+#include "Status.h"
 
 namespace NCL::Rendering {
     class OGLRenderer {

@@ -18,7 +18,7 @@
 #include <unordered_map>
 
 #include "GLFunctions.h"
-#include "RenderStatus.h"
+#include "Status.h"
 
 namespace NCL::Rendering {
     class OGLShader {

@@ -4,7 +4,7 @@
 // multisampled (4x) with a resolve blit into a single-sampled RGBA8 texture before readback.
 #include "GLFunctions.h"
 #include "Image.h"
-#include "RenderStatus.h"
+#include "Status.h"
 
 namespace NCL::Rendering {
     class OffscreenFramebuffer {

@@ -7,5 +7,5 @@ ncl_add_test_area(RenderingTests
     OGLShaderTests.cpp
     PNGWriterTests.cpp
 )
-target_link_libraries(RenderingTests PRIVATE OpenGLRendering)
+target_link_libraries(RenderingTests PRIVATE OpenGLRendering NCLFileIO)
 target_compile_definitions(RenderingTests PRIVATE NCL_RENDERING_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -6,7 +6,7 @@
 
 #include "GLFunctions.h"
 #include "MeshGeneration.h"
-#include "RenderStatus.h"
+#include "Status.h"
 
 namespace NCL::Rendering {
     // Vertex attribute locations shared by every shader of the scene renderer.

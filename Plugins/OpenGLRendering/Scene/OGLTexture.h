@@ -5,7 +5,7 @@
 
 #include "GLFunctions.h"
 #include "Image.h"
-#include "RenderStatus.h"
+#include "Status.h"
 
 namespace NCL::Rendering {
     class OGLTexture {
