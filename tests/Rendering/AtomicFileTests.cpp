@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "AtomicFile.h"
+#include "DroppedUid.h"
 #include "ScratchDirectory.h"
 
 using NCL::Rendering::Status;
@@ -124,15 +125,18 @@ TEST(AtomicFile, WriteErrorPartWayLeavesTheOldFileAndNoTemporary) {
 }
 
 TEST(AtomicFile, DirectoryWithoutWriteRightsFailsNamingThePath) {
-    if (geteuid() == 0) {
-        GTEST_SKIP() << "running as root: permission bits do not stop root";
-    }
-    ScratchDirectory::Scratch dir;
+    // A folder its owner may list and enter but not write (r-x------); the owner writes into it.
+    // As root, whom mode bits do not stop, the owner is uid 65534 and the write runs as that user.
+    DroppedUid::Scratch dir;
+    ASSERT_TRUE(dir.Ok()) << dir.error;
     std::filesystem::permissions(dir.path, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
-    const Status status = AtomicFileTests::Write(dir.path / "a.txt", "x");
+    const DroppedUid::Outcome written = DroppedUid::RunUnprivileged([&] {
+        const Status status = AtomicFileTests::Write(dir.path / "a.txt", "x");
+        return status.IsOk() ? std::string("written") : status.Message();
+    });
     std::filesystem::permissions(dir.path, std::filesystem::perms::owner_all);
-    ASSERT_FALSE(status.IsOk());
-    EXPECT_EQ(status.Message(), (dir.path / "a.txt").string() + ": cannot create temporary file: Permission denied");
+    ASSERT_TRUE(written.ran) << written.error;
+    EXPECT_EQ(written.output, (dir.path / "a.txt").string() + ": cannot create temporary file: Permission denied");
 }
 
 TEST(AtomicFile, EmptyPathIsAnError) {

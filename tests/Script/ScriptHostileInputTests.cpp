@@ -2,6 +2,8 @@
 // escapes as an exception or an assert.
 #include "ScriptParser.h"
 
+#include "DroppedUid.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -112,13 +114,19 @@ TEST(ScriptHostileInput, DirectoryIsNotAScript) {
 }
 
 TEST(ScriptHostileInput, UnreadableFileNamesPathAndReason) {
-    if (::geteuid() == 0) {
-        GTEST_SKIP() << "root reads files whatever their mode";
-    }
-    TempFile file("wait 1\n");
-    std::filesystem::permissions(file.path, std::filesystem::perms::none);
-    const ScriptParseResult r = LoadScript(file.path.string());
-    EXPECT_EQ(r.ErrorText(), file.path.string() + ": cannot read script: Permission denied\n");
+    // A script with mode ---------, loaded by a user other than root (root reads files whatever
+    // their mode, so as root the load runs under uid 65534).
+    DroppedUid::Scratch dir;
+    ASSERT_TRUE(dir.Ok()) << dir.error;
+    const std::filesystem::path path = dir.path / "unreadable.txt";
+    std::ofstream(path, std::ios::binary) << "wait 1\n";
+    std::filesystem::permissions(path, std::filesystem::perms::none);
+    const DroppedUid::Outcome loaded = DroppedUid::RunUnprivileged([&] {
+        const ScriptParseResult r = LoadScript(path.string());
+        return r.Ok() ? std::string("loaded") : r.ErrorText();
+    });
+    ASSERT_TRUE(loaded.ran) << loaded.error;
+    EXPECT_EQ(loaded.output, path.string() + ": cannot read script: Permission denied\n");
 }
 
 TEST(ScriptHostileInput, FileParsesLikeText) {
