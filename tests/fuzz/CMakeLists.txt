@@ -1,6 +1,7 @@
 # Fuzz targets (targets/FuzzTargets.h) and their replay test.
 #   FuzzReplayTests   every build: runs each file of corpus/<target>/ and regressions/<target>/
-#                     through its target, so every crash ever found stays fixed.
+#                     through its target, one CTest test per file (FuzzReplay/File.*), so every
+#                     crash ever found stays fixed; FuzzReplay.EveryFolderHasItsFiles counts them.
 #   fuzz-<target>     with -DNCL_BUILD_FUZZERS=ON and clang (preset "fuzz"): libFuzzer binaries;
 #                     run_all.sh runs each for a while.
 if(NOT TARGET CSC8503Script OR NOT TARGET OpenGLRendering)
@@ -11,6 +12,7 @@ find_package(nlohmann_json REQUIRED)
 # Only what the targets exercise: the script library, the image reader, the OBJ loader and the JSON writer
 # (SceneJson.cpp, compiled here so that the fuzzers do not pull in the game and the renderer).
 add_library(ncl_fuzz_targets STATIC
+    targets/FuzzFailure.cpp
     targets/ScriptFuzzTarget.cpp
     targets/ImageFuzzTarget.cpp
     targets/JsonFuzzTarget.cpp
@@ -25,7 +27,8 @@ if(NCL_BUILD_TESTS)
     add_executable(FuzzReplayTests FuzzReplayTests.cpp)
     target_link_libraries(FuzzReplayTests PRIVATE ncl_fuzz_targets GTest::gtest GTest::gtest_main ncl_warnings)
     target_compile_definitions(FuzzReplayTests PRIVATE NCL_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-    gtest_discover_tests(FuzzReplayTests DISCOVERY_TIMEOUT 60)
+    # NO_PRETTY_VALUES: the per-file tests are named by their file alone, not by a parameter dump.
+    gtest_discover_tests(FuzzReplayTests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 endif()
 
 if(NCL_BUILD_FUZZERS)

@@ -3,11 +3,17 @@
 //   - libFuzzer (FuzzerMain.cpp, built with NCL_BUILD_FUZZERS and clang's -fsanitize=fuzzer),
 //   - FuzzReplayTests (a GoogleTest in every build), which feeds each file of the seed corpora
 //     and of tests/fuzz/regressions/<target>/ through the same function.
-// Each returns 0; a broken invariant calls std::abort(), which both drivers report as a crash.
+// Each returns 0 on an input that keeps every invariant; a broken invariant goes through Fail()
+// below, which aborts under libFuzzer (a crash, the input saved) and, in the replay test, returns
+// non-zero so that one bad file fails its own check, named, and the other files still run.
 #include <cstddef>
 #include <cstdint>
 
 namespace NCL::Fuzz {
+    // Prints "fuzz invariant broken: <what>" to stderr, then aborts (the default, for libFuzzer)
+    // or returns 1 (after SetAbortOnFailure(false)). Targets write `return Fail("...");`.
+    int Fail(const char* what);
+    void SetAbortOnFailure(bool abort);
     // The script language: ParseScript on the bytes as text; when it parses, every frame of the
     // ScriptRunner is run (bounded: scripts of more than MaxRunFrames frames run their first
     // MaxRunFrames) and the frame count is checked against TotalFrames().

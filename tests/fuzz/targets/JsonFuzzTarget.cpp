@@ -9,7 +9,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -49,14 +48,15 @@ namespace {
         }
     };
 
-    // Writes `j` as the demo does and checks that the text parses back to an object.
-    void CheckRoundTrip(const nlohmann::json& j, int indent) {
+    // Writes `j` as the demo does and checks that the text parses back to an object (0), or Fail()s.
+    int CheckRoundTrip(const nlohmann::json& j, int indent) {
         const std::string text = j.dump(indent);   // as EventLog (-1) and --dump-scene (2) write it
         const nlohmann::json back = nlohmann::json::parse(text, nullptr, false);
         const bool oneLine = text.find('\n') == std::string::npos;
         if (back.is_discarded() || !back.is_object() || (indent < 0 && !oneLine)) {
-            std::abort();
+            return NCL::Fuzz::Fail("written JSON does not parse back to one object");
         }
+        return 0;
     }
 }
 
@@ -83,7 +83,9 @@ int NCL::Fuzz::JsonTarget(const std::uint8_t* data, std::size_t size) {
         o->GetTransform().SetPosition(in.V3()).SetScale(in.V3());
         world.AddGameObject(std::move(o));
     }
-    CheckRoundTrip(SceneToJson(world, Vector2(in.F32(), in.F32())), 2);
+    if (const int failed = CheckRoundTrip(SceneToJson(world, Vector2(in.F32(), in.F32())), 2)) {
+        return failed;
+    }
 
     while (in.at < in.size) {
         RayEvent e;
@@ -102,7 +104,9 @@ int NCL::Fuzz::JsonTarget(const std::uint8_t* data, std::size_t size) {
         e.collision.rayDistance = in.F32();
         e.collision.collidedAt = in.V3();
         e.collision.normal = in.V3();
-        CheckRoundTrip(RayEventToJson(e), -1);
+        if (const int failed = CheckRoundTrip(RayEventToJson(e), -1)) {
+            return failed;
+        }
     }
     return 0;
 }

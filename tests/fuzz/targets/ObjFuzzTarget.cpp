@@ -2,7 +2,6 @@
 
 #include "OBJLoader.h"
 
-#include <cstdlib>
 #include <string>
 
 int NCL::Fuzz::ObjTarget(const std::uint8_t* data, std::size_t size) {
@@ -12,7 +11,7 @@ int NCL::Fuzz::ObjTarget(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);
     if (!LoadOBJFromText(text, "fuzz.obj", mesh, error)) {
         if (mesh || error.rfind("fuzz.obj: ", 0) != 0) {
-            std::abort();  // a failure names the file and leaves the output untouched
+            return Fail("a failed OBJ load left a mesh or did not name the file");
         }
         return 0;
     }
@@ -20,7 +19,7 @@ int NCL::Fuzz::ObjTarget(const std::uint8_t* data, std::size_t size) {
     const auto vertices = mesh->Vertices();
     for (const std::uint32_t i : mesh->Indices()) {
         if (i >= vertices.size()) {
-            std::abort();
+            return Fail("a loaded mesh has an index out of range");
         }
     }
     RayCollision c;

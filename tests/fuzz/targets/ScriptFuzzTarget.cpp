@@ -3,7 +3,6 @@
 #include "ScriptParser.h"
 #include "ScriptRunner.h"
 
-#include <cstdlib>
 #include <string_view>
 
 using namespace NCL::CSC8503;
@@ -14,29 +13,29 @@ int NCL::Fuzz::ScriptTarget(const std::uint8_t* data, std::size_t size) {
     ScriptParseResult parsed = ParseScript(text, "fuzz.txt");
     if (!parsed.Ok()) {
         if (!parsed.script.commands.empty() || parsed.ErrorText().empty()) {
-            std::abort();   // a failed parse has messages and no commands
+            return Fail("a failed parse has commands or no message");
         }
         return 0;
     }
     if (parsed.script.commands.empty() || parsed.script.windowWidth < 1 || parsed.script.windowHeight < 1) {
-        std::abort();
+        return Fail("a parsed script has no commands or a bad window");
     }
     ScriptRunner runner(std::move(parsed.script));
     const std::int64_t total = runner.TotalFrames();
     if (total < 0) {
-        std::abort();
+        return Fail("TotalFrames() is negative");
     }
     InputState input;
     ScriptFrame frame;
     std::int64_t run = 0;
     while (run < MaxRunFrames && runner.NextFrame(input, frame)) {
         if (frame.index != run || frame.after.size() > runner.GetScript().commands.size()) {
-            std::abort();
+            return Fail("a frame index or its after-list is wrong");
         }
         ++run;
     }
     if (run < MaxRunFrames && (run != total || !runner.Finished())) {
-        std::abort();   // TotalFrames() must agree with the frames actually run
+        return Fail("TotalFrames() disagrees with the frames run");
     }
     return 0;
 }
