@@ -7,7 +7,8 @@
 //    MSAA sample positions and shadow-map filtering differ between drivers along edges and
 //    shadow borders; a wrong colour, object, ray or text line changes far more than 2%.
 // On failure actual, expected and diff PNGs are written under NCL_TEST_OUTPUT_DIR/golden-failures
-// and their paths printed. NCL_UPDATE_GOLDENS=1 rewrites the golden instead of comparing.
+// and their paths printed. NCL_UPDATE_GOLDENS=1 rewrites the golden instead of comparing; under
+// CI=true it is refused (every golden comparison fails, naming the refusal).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -44,10 +45,19 @@ namespace GoldenCompare {
         return h;
     }
 
-    inline bool UpdateRequested() {
+    inline bool UpdateAsked() {
         const char* v = std::getenv("NCL_UPDATE_GOLDENS");
         return v && std::string(v) == "1";
     }
+
+    inline bool UnderCI() {
+        const char* v = std::getenv("CI");
+        return v && std::string(v) == "true";
+    }
+
+    // NCL_UPDATE_GOLDENS=1 rewrites goldens, except under CI=true (.ci/run): there it is refused,
+    // as a rewrite would make every golden pass; ExpectMatchesGolden then fails and compares.
+    inline bool UpdateRequested() { return UpdateAsked() && !UnderCI(); }
 
     inline void WriteOrReport(const std::filesystem::path& path, const NCL::Rendering::Image& image) {
         std::error_code ec;
@@ -62,6 +72,11 @@ namespace GoldenCompare {
                                     const std::string& name) {
         using namespace NCL::Rendering;
         const std::filesystem::path golden = std::filesystem::path(NCL_GOLDEN_DIR) / (name + ".png");
+        if (UpdateAsked() && UnderCI()) {
+            ADD_FAILURE() << "NCL_UPDATE_GOLDENS=1 is refused under CI=true: CI compares goldens and never "
+                             "rewrites them; "
+                          << golden.string() << " was compared instead";
+        }
         if (UpdateRequested()) {
             PNGOptions small;  // goldens are committed: compress hard
             small.filter = -1;
