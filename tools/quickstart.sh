@@ -18,7 +18,7 @@ esac
 
 packages=(
     build-essential cmake ninja-build pkg-config
-    python3   # tools/check_layers.py (CTest: Layering.*)
+    python3   # tools/check_layers.py (CTest: Layering.*), tools/check_skips.py (after each ctest)
     libgtest-dev libglm-dev
     libstb-dev zlib1g-dev libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
     libcli11-dev nlohmann-json3-dev libtinyobjloader-dev
