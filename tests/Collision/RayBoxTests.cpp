@@ -3,6 +3,7 @@
 // First Box2D v3's fourteen AABB cases (test/test_collision.c, AABBRayCastTest), moved to 3D;
 // then the tutorial's box bugs and the closest-hit in/out rules.
 #include "ShapeTestUtils.h"
+#include "Sampler.h"
 
 namespace RayBoxTestsHelpers {
     using namespace ShapeTestUtils;
@@ -347,7 +348,7 @@ namespace RayBoxTestsHelpers {
     // rays that pass within 1e-5 of an edge (in the slab overlap), where float may honestly differ.
     TEST(RayBox, RandomRays_AgreeWithDoubleSlabTest) {
         std::mt19937 rng(3103);
-        std::uniform_real_distribution<float> size(0.1f, 4.0f), pos(-20.0f, 20.0f);
+        NCL::Maths::FloatDistribution size(0.1f, 4.0f), pos(-20.0f, 20.0f);
         int hits = 0, misses = 0, skipped = 0;
         for (int i = 0; i < 4000; ++i) {
             const Vector3 centre(pos(rng), pos(rng), pos(rng));

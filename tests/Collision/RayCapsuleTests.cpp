@@ -4,6 +4,7 @@
 // Hand-worked hits on the cylinder, the caps and the tips, tangent rays, the inside rule, then
 // random rotated capsules against a double-precision sphere-tracing march of the signed distance.
 #include "ShapeTestUtils.h"
+#include "Sampler.h"
 
 namespace RayCapsuleTestsHelpers {
     using namespace ShapeTestUtils;
@@ -165,7 +166,7 @@ namespace RayCapsuleTestsHelpers {
     // and double may honestly disagree.
     TEST(RayCapsule, RandomRotatedCapsules_AgreeWithDoubleMarch) {
         std::mt19937 rng(5103);
-        std::uniform_real_distribution<float> radiusDist(0.25f, 2.0f), extra(0.0f, 5.0f), pos(-10.0f, 10.0f);
+        NCL::Maths::FloatDistribution radiusDist(0.25f, 2.0f), extra(0.0f, 5.0f), pos(-10.0f, 10.0f);
         int hits = 0, misses = 0, skipped = 0;
         for (int i = 0; i < 3000; ++i) {
             const float radius = radiusDist(rng);
@@ -214,7 +215,7 @@ namespace RayCapsuleTestsHelpers {
     // The same capsules with rays starting inside them.
     TEST(RayCapsule, RandomRotatedCapsules_StartsInside_FollowsInsideRule) {
         std::mt19937 rng(5104);
-        std::uniform_real_distribution<float> radiusDist(0.25f, 2.0f), extra(0.0f, 5.0f), pos(-10.0f, 10.0f);
+        NCL::Maths::FloatDistribution radiusDist(0.25f, 2.0f), extra(0.0f, 5.0f), pos(-10.0f, 10.0f);
         int tested = 0;
         for (int i = 0; i < 1000; ++i) {
             const float radius = radiusDist(rng);

@@ -2,6 +2,7 @@
 //   O ---->  [mesh: 12-triangle box | torus]     a mesh box must answer as the OBB of that size
 // A mesh is a surface: the nearest triangle is hit, there is no inside, back faces per setting.
 #include "ShapeTestUtils.h"
+#include "Sampler.h"
 
 #include "MeshVolume.h"
 #include "OBJLoader.h"
@@ -48,7 +49,7 @@ namespace RayMeshTestsHelpers {
         const MeshVolume mesh(BoxMesh(half));
         const OBBVolume obb(half);
         std::mt19937 rng(7);
-        std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+        NCL::Maths::FloatDistribution u(-1.0f, 1.0f);
         const Transform t = MakeTransform({3, -2, 5}, Quaternion::EulerAnglesToQuaternion(20, 35, -10));
         int hits = 0;
         for (int i = 0; i < 3000; ++i) {
@@ -143,8 +144,8 @@ namespace RayMeshTestsHelpers {
         // A soup of 2000 random triangles in a 20-unit cube, 10000 random rays (from outside and
 
         std::mt19937 rng(11);
-        std::uniform_real_distribution<float> u(-10.0f, 10.0f);
-        std::uniform_real_distribution<float> small(-1.5f, 1.5f);
+        NCL::Maths::FloatDistribution u(-10.0f, 10.0f);
+        NCL::Maths::FloatDistribution small(-1.5f, 1.5f);
         std::vector<Vector3> v;
         std::vector<std::uint32_t> idx;
         for (std::uint32_t t = 0; t < 2000; ++t) {

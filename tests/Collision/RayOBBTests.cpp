@@ -3,6 +3,7 @@
 // Square-on hits through each face of rotated boxes, then random non-uniform boxes in random
 // orientations against an independent double-precision slab test in the box's frame.
 #include "ShapeTestUtils.h"
+#include "Sampler.h"
 
 namespace RayOBBTestsHelpers {
     using namespace ShapeTestUtils;
@@ -53,7 +54,7 @@ namespace RayOBBTestsHelpers {
     // face at the expected distance, with the face's world normal.
     TEST(RayOBB, EachFaceOfRotatedBox_HitSquareOn) {
         std::mt19937 rng(4101);
-        std::uniform_real_distribution<float> size(0.2f, 5.0f), pos(-10.0f, 10.0f);
+        NCL::Maths::FloatDistribution size(0.2f, 5.0f), pos(-10.0f, 10.0f);
         for (int i = 0; i < 200; ++i) {
             const Vector3 centre(pos(rng), pos(rng), pos(rng));
             const Vector3 half(size(rng), size(rng), size(rng));
@@ -85,7 +86,7 @@ namespace RayOBBTestsHelpers {
     // With the identity orientation an OBB is the AABB of the same size.
     TEST(RayOBB, IdentityOrientation_MatchesAABB) {
         std::mt19937 rng(4102);
-        std::uniform_real_distribution<float> size(0.2f, 3.0f);
+        NCL::Maths::FloatDistribution size(0.2f, 3.0f);
         for (int i = 0; i < 500; ++i) {
             const Vector3 half(size(rng), size(rng), size(rng));
             const Vector3 centre = RandomInBox(rng, {5, 5, 5});
@@ -107,7 +108,7 @@ namespace RayOBBTestsHelpers {
 
     TEST(RayOBB, StartsInside_NotHitByDefault_HitAtZeroWithHitFromInside) {
         std::mt19937 rng(4103);
-        std::uniform_real_distribution<float> size(0.2f, 5.0f);
+        NCL::Maths::FloatDistribution size(0.2f, 5.0f);
         for (int i = 0; i < 300; ++i) {
             const Vector3 half(size(rng), size(rng), size(rng));
             const Transform t = MakeTransform(RandomInBox(rng, {10, 10, 10}), RandomOrientation(rng));
@@ -149,7 +150,7 @@ namespace RayOBBTestsHelpers {
     // normal check for hits within 1e-4 of an edge (where two faces' normals are both right).
     TEST(RayOBB, RandomRotatedBoxes_AgreeWithDoubleSlabTest) {
         std::mt19937 rng(4104);
-        std::uniform_real_distribution<float> size(0.2f, 5.0f), pos(-10.0f, 10.0f);
+        NCL::Maths::FloatDistribution size(0.2f, 5.0f), pos(-10.0f, 10.0f);
         int hits = 0, misses = 0, skipped = 0, edgeHits = 0;
         for (int i = 0; i < 4000; ++i) {
             const Vector3 half(size(rng), size(rng), size(rng));

@@ -3,6 +3,7 @@
 // Hits square-on and off-centre, the tutorial's two inside bugs, tangent rays, the closest-hit
 // rules, then random rays against the quadratic solved in double.
 #include "ShapeTestUtils.h"
+#include "Sampler.h"
 
 namespace RaySphereTestsHelpers {
     using namespace ShapeTestUtils;
@@ -140,7 +141,7 @@ namespace RaySphereTestsHelpers {
     // float and double may honestly disagree about hit or miss.
     TEST(RaySphere, RandomRays_AgreeWithDoubleQuadratic) {
         std::mt19937 rng(6102);
-        std::uniform_real_distribution<float> radiusDist(0.1f, 5.0f), pos(-10.0f, 10.0f);
+        NCL::Maths::FloatDistribution radiusDist(0.1f, 5.0f), pos(-10.0f, 10.0f);
         int hits = 0, misses = 0, skipped = 0;
         for (int i = 0; i < 4000; ++i) {
             const float radius = radiusDist(rng);

@@ -5,6 +5,7 @@
 // Inside, edge and vertex hits (boundary included), outside misses, back-face culling,
 // degenerate triangles, and random rays against a double-precision barycentric test.
 #include "ShapeTestUtils.h"
+#include "Sampler.h"
 
 namespace RayTriangleTestsHelpers {
     using namespace ShapeTestUtils;
@@ -112,7 +113,7 @@ namespace RayTriangleTestsHelpers {
     // disagree, and rays within ~0.5 degree of the plane.
     TEST(RayTriangle, RandomRays_AgreeWithDoubleBarycentric) {
         std::mt19937 rng(8101);
-        std::uniform_real_distribution<float> pos(-5.0f, 5.0f), bary(-0.3f, 1.3f);
+        NCL::Maths::FloatDistribution pos(-5.0f, 5.0f), bary(-0.3f, 1.3f);
         int hits = 0, misses = 0, skipped = 0;
         for (int i = 0; i < 4000; ++i) {
             const Vector3 a(pos(rng), pos(rng), pos(rng)), b(pos(rng), pos(rng), pos(rng)),

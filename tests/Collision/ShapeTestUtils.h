@@ -4,6 +4,7 @@
 // (signed distances, surface gradients, a slab test and a sphere-tracing march) written here
 // independently of the engine so that the engine's answers can be checked against it.
 #include "AABBVolume.h"
+#include "Sampler.h"
 #include "CapsuleVolume.h"
 #include "CollisionDetection.h"
 #include "GameObject.h"
@@ -354,7 +355,7 @@ namespace ShapeTestUtils {
 
     // Shoemake's uniform random rotation.
     inline Quaternion RandomOrientation(std::mt19937& rng) {
-        std::uniform_real_distribution<double> u(0.0, 1.0);
+        NCL::Maths::DoubleDistribution u(0.0, 1.0);
         const double u1 = u(rng), u2 = u(rng), u3 = u(rng);
         const double twoPi = 2.0 * 3.14159265358979323846;
         const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
@@ -371,7 +372,7 @@ namespace ShapeTestUtils {
     }
 
     inline Vector3 RandomInBox(std::mt19937& rng, const Vector3& half) {
-        std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+        NCL::Maths::FloatDistribution u(-1.0f, 1.0f);
         return Vector3(u(rng) * half.x, u(rng) * half.y, u(rng) * half.z);
     }
 }  // namespace ShapeTestUtils

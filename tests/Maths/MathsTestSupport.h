@@ -2,6 +2,7 @@
 // Shared by the Maths tests: GLM conversions (GLM is the oracle), seeded random inputs, and
 // comparisons whose tolerances say what they allow.
 #include "Matrix3.h"
+#include "Sampler.h"
 #include "Matrix4.h"
 #include "Quaternion.h"
 #include "Vector3.h"
@@ -47,9 +48,7 @@ namespace MathsTestSupport {
         return Matrix3(e);
     }
 
-    inline float Uniform(std::mt19937& rng, float lo, float hi) {
-        return std::uniform_real_distribution<float>(lo, hi)(rng);
-    }
+    using NCL::Maths::Uniform;
     inline Vector3 RandomVector(std::mt19937& rng, float lo, float hi) {
         return {Uniform(rng, lo, hi), Uniform(rng, lo, hi), Uniform(rng, lo, hi)};
     }

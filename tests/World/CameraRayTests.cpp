@@ -2,6 +2,7 @@
 // and BuildRayFromMouse. GLM runs in double precision so that its own rounding is negligible and
 // every tolerance below measures the engine's float arithmetic alone.
 #include "Camera.h"
+#include "Sampler.h"
 #include "CollisionDetection.h"
 #include "Matrix4.h"
 #include "Vector2.h"
@@ -79,7 +80,7 @@ namespace CameraRayTests {
     }
     glm::dvec3 GlmUp(const Camera& c) { return glm::dvec3(glm::inverse(GlmView(c)) * glm::dvec4(0, 1, 0, 0)); }
 
-    float Uniform(std::mt19937& rng, float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); }
+    using NCL::Maths::Uniform;
 
     // A random pose with well-separated planes: position in a 200-unit cube, pitch within
     // +-89 degrees, any yaw (negative and past 360 included), fov 20-100, near 0.1-2,

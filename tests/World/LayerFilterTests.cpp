@@ -1,6 +1,7 @@
 // Layer masks and ignore lists in the world queries: exactly the objects whose layer bit is in the
 // mask and that are not on the ignore list are reported, nothing else.
 #include "GameObject.h"
+#include "Sampler.h"
 #include "GameWorld.h"
 #include "Layers.h"
 #include "Ray.h"
@@ -175,9 +176,9 @@ namespace LayerFilterTests {
             RaycastSettings s;
             s.layerMask = AllLayers;
             std::vector<bool> ignored(size_t(MaxLayers), false);
-            const int n = std::uniform_int_distribution<int>(0, MaxLayers)(rng);
+            const int n = NCL::Maths::UniformInt(rng, 0, MaxLayers);
             for (int k = 0; k < n; ++k) {
-                const int l = std::uniform_int_distribution<int>(0, MaxLayers - 1)(rng);
+                const int l = NCL::Maths::UniformInt(rng, 0, MaxLayers - 1);
                 s.ignore.push_back(row.byLayer[size_t(l)]);  // repeats allowed
                 ignored[size_t(l)] = true;
             }

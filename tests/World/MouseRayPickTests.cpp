@@ -1,6 +1,7 @@
 // Picking as the demo does it: project an object's centre to a pixel (GLM as the oracle), build the
 // mouse ray there and ask the world what it hits, for hundreds of camera poses and every volume.
 #include "AABBVolume.h"
+#include "Sampler.h"
 #include "CapsuleVolume.h"
 #include "CollisionDetection.h"
 #include "GameObject.h"
@@ -37,7 +38,7 @@ namespace MouseRayPickTests {
     glm::dvec3 ToGlm(const Vector3& v) { return {v.x, v.y, v.z}; }
     Vector3 FromGlm(const glm::dvec3& v) { return {float(v.x), float(v.y), float(v.z)}; }
 
-    float Uniform(std::mt19937& rng, float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); }
+    using NCL::Maths::Uniform;
 
     glm::dmat4 GlmView(const Camera& c) {
         glm::dmat4 v = glm::rotate(glm::dmat4(1.0), glm::radians(-double(c.GetPitch())), glm::dvec3(1, 0, 0));
@@ -93,7 +94,7 @@ namespace MouseRayPickTests {
         const float nearPlane = Uniform(rng, 0.1f, 1.0f);
         s.camera.SetFieldOfVision(Uniform(rng, 30.0f, 90.0f)).SetNearPlane(nearPlane).SetFarPlane(Uniform(rng, 100.0f, 500.0f));
         static constexpr float sizes[][2] = {{640, 480}, {800, 600}, {1280, 720}, {1920, 1080}, {1080, 1920}, {512, 512}, {2560, 1080}, {333, 777}};
-        const auto& size = sizes[std::uniform_int_distribution<int>(0, 7)(rng)];
+        const auto& size = sizes[NCL::Maths::UniformInt(rng, 0, 7)];
         s.screen = Vector2(size[0], size[1]);
         const double aspect = double(s.screen.x) / double(s.screen.y);
         const double tanHalf = std::tan(glm::radians(double(s.camera.GetFieldOfVision())) * 0.5);

@@ -1,5 +1,6 @@
 // Transform's model matrix and axes, and CollisionDetection::BuildRayFromModelMatrix, against GLM.
 #include "CollisionDetection.h"
+#include "Sampler.h"
 #include "Matrix4.h"
 #include "Quaternion.h"
 #include "Vector3.h"
@@ -27,7 +28,7 @@ namespace TransformTests {
 
     glm::dvec3 ToGlm(const Vector3& v) { return {v.x, v.y, v.z}; }
 
-    float Uniform(std::mt19937& rng, float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); }
+    using NCL::Maths::Uniform;
 
     Vector3 RandomAxis(std::mt19937& rng) {
         std::normal_distribution<float> g(0.0f, 1.0f);

@@ -4,6 +4,7 @@
 //
 //   2000 random volumes in a 40-unit cube; random rays from inside and outside it.
 #include "AABBVolume.h"
+#include "Sampler.h"
 #include "CapsuleVolume.h"
 #include "GameObject.h"
 #include "GameWorld.h"
@@ -34,8 +35,8 @@ namespace WorldBVHFilterTests {
     using NCL::Maths::Quaternion;
     using NCL::Maths::Vector3;
 
-    float Uniform(std::mt19937& rng, float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); }
-    int UniformInt(std::mt19937& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
+    using NCL::Maths::Uniform;
+    using NCL::Maths::UniformInt;
     Vector3 RandomPoint(std::mt19937& rng, float e) { return {Uniform(rng, -e, e), Uniform(rng, -e, e), Uniform(rng, -e, e)}; }
 
     void AddRandomObject(GameWorld& world, std::mt19937& rng) {

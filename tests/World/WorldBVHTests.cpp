@@ -4,6 +4,7 @@
 // and RaycastAll must give what RaycastExhaustive gives, exactly (same objects, bit-identical
 // distances, points and normals). NCL_BVH_TEST_RAYS scales the ray counts (default 1).
 #include "AABBVolume.h"
+#include "Sampler.h"
 #include "CapsuleVolume.h"
 #include "MeshVolume.h"
 #include "CollisionDetection.h"
@@ -55,8 +56,8 @@ namespace WorldBVHTests {
     }
     int Scaled(int n) { return std::max(1, static_cast<int>(n * RayScale())); }
 
-    float Uniform(std::mt19937& rng, float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); }
-    int UniformInt(std::mt19937& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
+    using NCL::Maths::Uniform;
+    using NCL::Maths::UniformInt;
     bool Chance(std::mt19937& rng, float p) { return Uniform(rng, 0.0f, 1.0f) < p; }
 
     Vector3 RandomUnit(std::mt19937& rng) {

@@ -2,6 +2,7 @@
 // queries, and after every change the accelerated queries still equal RaycastExhaustive exactly.
 // Also: the batch query equals one-at-a-time calls, on 1, 2 and 4 threads.
 #include "AABBVolume.h"
+#include "Sampler.h"
 #include "CapsuleVolume.h"
 #include "GameObject.h"
 #include "GameWorld.h"
@@ -41,8 +42,8 @@ namespace WorldBVHUpdateTests {
         return std::max(1, static_cast<int>(n * (v > 0.0 ? v : 1.0)));
     }
 
-    float Uniform(std::mt19937& rng, float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); }
-    int UniformInt(std::mt19937& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
+    using NCL::Maths::Uniform;
+    using NCL::Maths::UniformInt;
     Vector3 RandomUnit(std::mt19937& rng) {
         std::normal_distribution<float> g(0.0f, 1.0f);
         Vector3 v;

@@ -3,6 +3,7 @@
 // layers, gaps in the IDs), every world query must agree with the individual shape tests
 // CollisionDetection::RayIntersection run one object at a time and filtered by hand.
 #include "AABBVolume.h"
+#include "Sampler.h"
 #include "CapsuleVolume.h"
 #include "CollisionDetection.h"
 #include "GameObject.h"
@@ -48,8 +49,8 @@ namespace WorldRaycastPropertyTests {
 
     constexpr float FMax = std::numeric_limits<float>::max();
 
-    float Uniform(std::mt19937& rng, float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); }
-    int UniformInt(std::mt19937& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
+    using NCL::Maths::Uniform;
+    using NCL::Maths::UniformInt;
     bool Chance(std::mt19937& rng, float p) { return Uniform(rng, 0.0f, 1.0f) < p; }
 
     Vector3 RandomUnit(std::mt19937& rng) {
