@@ -16,7 +16,7 @@ using NCL::CSC8503::BVH8;
 using NCL::CSC8503::BVHBox;
 using NCL::CSC8503::BVHRay;
 
-namespace BVHTestsHelpers {
+namespace BVHTests {
     BVHBox Cube(float x, float y, float z, float half) {
         return {{x - half, y - half, z - half}, {x + half, y + half, z + half}};
     }
@@ -77,9 +77,7 @@ namespace BVHTestsHelpers {
         }
         return slot;
     }
-}
 
-using namespace BVHTestsHelpers;
 
 // No boxes: valid, depth 0, and a traversal visits nothing.
 TEST(BVH8, Empty_ValidAndVisitsNothing) {
@@ -300,4 +298,5 @@ TEST(BVH8, IdenticalBoxes_DepthWithinStackBound) {
     float tmax = INFINITY;
     tree.Traverse(MakeRay(1, 2, -10, 0, 0, 1), tmax, [&](uint32_t, float&) { return ++visits, false; });
     EXPECT_EQ(visits, 10000);
+}
 }

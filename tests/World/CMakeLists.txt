@@ -7,6 +7,7 @@ ncl_add_test_area(WorldTests
     TransformTests.cpp
     TutorialRaycastTests.cpp
     WorldRaycastPropertyTests.cpp
+    WorldRaycastTieTests.cpp
     WorldBVHTests.cpp
     WorldBVHUpdateTests.cpp
     WorldBVHFilterTests.cpp

@@ -12,7 +12,7 @@
 
 using namespace NCL::CSC8503;
 
-namespace RayCollectorsTestsHelpers {
+namespace RayCollectorsTests {
     RayCollision Hit(float distance, float marker) {
         RayCollision c;
         c.rayDistance = distance;
@@ -22,9 +22,7 @@ namespace RayCollectorsTestsHelpers {
 
     // What a slot copies of an object (WorldBVH): the layer bit when active, else 0.
     uint32_t FilterBits(int layer, bool active) { return active ? LayerBit(layer) : 0u; }
-}
 
-using namespace RayCollectorsTestsHelpers;
 
 // Each row: the object's layer and active flag, the query's mask, whether the object is on the
 // ignore list, and whether the filter must let it through.
@@ -114,4 +112,5 @@ TEST(AllHitCollector, SortedByDistanceThenWorldID) {
         }
         EXPECT_EQ(ids, (std::vector<int>{7, 1, 5, 9, 0}));
     } while (std::next_permutation(in.begin(), in.end()));
+}
 }
