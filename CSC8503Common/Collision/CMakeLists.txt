@@ -10,7 +10,6 @@ add_library(CSC8503Collision STATIC
     MeshVolume.cpp
     OBBVolume.cpp
     OBJLoader.cpp
-    PlainShape.cpp
     Ray.cpp
     RayPrimitives.cpp
     RayShapes.cpp

@@ -1,6 +1,7 @@
 #pragma once
 #include "Quaternion.h"
 #include "Ray.h"
+#include "RayPrimitives.h"
 #include "Vector3.h"
 
 #include <cstdint>
@@ -25,7 +26,19 @@ namespace NCL::CSC8503 {
 
     namespace CollisionDetection {
         // The primitive test of `shape` (RayPrimitives.h contract). None and Live never hit here.
-        bool RayPlainShapeIntersection(const Ray& r, const PlainShape& shape, RayCollision& collision,
-                                       bool hitFromInside = false);
+        // Inline: it sits in the world BVH's innermost loop.
+        inline bool RayPlainShapeIntersection(const Ray& r, const PlainShape& s, RayCollision& c,
+                                              bool hitFromInside = false) {
+            switch (s.kind) {
+                case PlainShape::Sphere:
+                    return RaySphereIntersection(r, s.position, s.radius, c, hitFromInside);
+                case PlainShape::Box:
+                    return RayBoxIntersection(r, s.position, s.halfSizes, c, hitFromInside);
+                case PlainShape::OrientedBox:
+                    return RayOBBIntersection(r, s.position, s.orientation, s.halfSizes, c, hitFromInside);
+                default:
+                    return false;
+            }
+        }
     }
 }

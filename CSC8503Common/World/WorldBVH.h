@@ -89,12 +89,15 @@ namespace NCL::CSC8503 {
     private:
         enum Where : uint8_t { None = 0, Main = 1, Delta = 2, Always = 3, Parked = 4 };
 
-        // The structure's bookkeeping of one object, by world handle.
+        // The structure's bookkeeping of one object, by world handle, in 4 bytes: slot in the
+        // main or delta tree, or position in `always` (slots stay below 2^28, four per object at
+        // most, for any world GameWorld accepts); where; whether a main slot is queued in dirtyMain.
         struct Tracking {
-            uint32_t index = 0;  // slot in the main or delta tree, or position in `always`
-            Where where = None;
-            bool dirty = false;  // a main slot queued in dirtyMain
+            uint32_t index : 28 = 0;
+            uint32_t where : 3 = None;
+            uint32_t dirty : 1 = 0;
         };
+        static_assert(sizeof(Tracking) == 4, "one word per object");
 
         // What a leaf test needs of one slot's object, copied from it whenever it changes (applied
         // by Update()), stored in slot order next to the tree so that a test reads one cache line
