@@ -33,3 +33,6 @@ target_link_libraries(png-encode-bench PRIVATE OpenGLRendering ncl_warnings)
 # Clears, draws a triangle and writes a PNG through each backend (see tools/gl_smoke.cpp).
 add_executable(gl-smoke tools/gl_smoke.cpp)
 target_link_libraries(gl-smoke PRIVATE OpenGLRendering ncl_warnings)
+
+# The scene-drawing layer over this library (meshes, textures): OGLScene.
+add_subdirectory(Scene)

@@ -1,5 +1,5 @@
 # The scene-drawing layer over OpenGLRendering (which holds OGLShader): procedural meshes matching the
-# collision volumes, textures. Added from CSC8503/Renderer/CMakeLists.txt.
+# collision volumes, textures. Added from Plugins/OpenGLRendering/CMakeLists.txt.
 add_library(OGLScene STATIC
     ${CMAKE_CURRENT_LIST_DIR}/MeshGeneration.cpp
     ${CMAKE_CURRENT_LIST_DIR}/OGLMesh.cpp
