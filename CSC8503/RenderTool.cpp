@@ -1,4 +1,4 @@
-// render-scene: renders the default TutorialGame world to a PNG, until the demo executable exists.
+// render-scene: renders the default TutorialGame world to a PNG (one picture, or N for timing).
 //
 //   render-scene OUT.png [--gl auto|egl-device|egl-surfaceless|osmesa] [--size WxH]
 //                [--click X Y] [--cursor X Y] [--camera X Y Z PITCH YAW] [--pick-map PICK.png]
@@ -10,6 +10,7 @@
 // the side. --frames N
 // renders N times and prints the mean render, readback and PNG encode times.
 // Exit codes: 0 written; 1 bad arguments; 2 no GL context; 3 renderer failed; 4 writing failed.
+#include "GameLoop.h"
 #include "GameTechRenderer.h"
 #include "HeadlessContext.h"
 #include "PNGWriter.h"
@@ -124,6 +125,7 @@ int main(int argc, char** argv) {
 
     options.width = width;
     options.height = height;
+    options.floorLayer = GameLayer::Floor;
     std::unique_ptr<GameTechRenderer> renderer;
     if (Status s = GameTechRenderer::Create(*created.context, options, renderer); !s) {
         std::fprintf(stderr, "render-scene: %s\n", s.Message().c_str());
@@ -131,13 +133,12 @@ int main(int argc, char** argv) {
     }
 
     TutorialGame game;
+    GameLoop loop(game, Vector2(static_cast<float>(width), static_cast<float>(height)));
     InputState input;
-    const Vector2 screen(static_cast<float>(width), static_cast<float>(height));
     const float dt = 1.0f / 60.0f;
     if (click) {
         input.keyboard.SetKeyState(KeyboardKeys::Q, true);  // select mode
-        game.UpdateGame(dt, input, screen);
-        Debug::UpdateRenderables(dt);
+        loop.Step(dt, input);
         input.UpdateFrameState();
         input.keyboard.SetKeyState(KeyboardKeys::Q, false);
         input.mouse.SetAbsolutePosition(*click);
@@ -146,7 +147,7 @@ int main(int argc, char** argv) {
             cursor = click;
         }
     }
-    game.UpdateGame(dt, input, screen);
+    loop.Step(dt, input);
     if (click && game.GetSelectedObject()) {
         std::printf("clicked (%g, %g): selected %s\n", click->x, click->y, game.GetSelectedObject()->GetName().c_str());
     } else if (click) {

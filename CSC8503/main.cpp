@@ -1,5 +1,6 @@
 // The demo: runs TutorialGame on a script of input, headless, and writes what it sees.
-//   csc8503-demo [SCRIPT] --out DIR [--gl BACKEND] [--size WxH] [--dump-scene FILE]
+//   csc8503-demo [SCRIPT] [--out DIR] [--gl auto|egl-device|egl-surfaceless|osmesa] [--size WxH]
+//                [--dump-scene FILE] [--assets DIR] [--msaa 1|4]
 // Per screenshot it prints the file written; at the end a summary line. Exit codes: DemoOptions.h.
 #include "DemoOptions.h"
 #include "DemoRun.h"

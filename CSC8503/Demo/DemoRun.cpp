@@ -3,6 +3,7 @@
 
 #include "EventLog.h"
 #include "Expectations.h"
+#include "GameLoop.h"
 #include "GameTechRenderer.h"
 #include "HeadlessContext.h"
 #include "AtomicFile.h"
@@ -14,11 +15,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
-
-#ifndef NCL_ASSET_DIR
-#define NCL_ASSET_DIR "Assets/"
-#endif
 
 using namespace NCL;
 using namespace NCL::CSC8503;
@@ -58,7 +56,8 @@ namespace {
         int Play();
 
     private:
-        int ApplyBefore(const ScriptFrame& frame);
+        // Applies the frame's window command; returns the frame's camera placement, if any.
+        int ApplyBefore(const ScriptFrame& frame, std::optional<CameraPlacement>& camera);
         int Observe(const ScriptCommand& c, const InputState& input, bool& drawn);
         int Finish();
 
@@ -70,6 +69,7 @@ namespace {
         std::unique_ptr<GameTechRenderer> renderer;
         EventLog log;
         std::unique_ptr<TutorialGame> game;
+        std::unique_ptr<GameLoop> loop;
         RunTotals totals;
         Image image;
         int width = 0;
@@ -115,6 +115,7 @@ namespace {
         renderOptions.height = height;
         renderOptions.samples = options.msaa;
         renderOptions.assetDir = assets;
+        renderOptions.floorLayer = GameLayer::Floor;
         if (Status s = GameTechRenderer::Create(*context, renderOptions, renderer); !s) {
             return Fail(ExitBadEnvironment, s.Message());
         }
@@ -125,7 +126,7 @@ namespace {
         if (Status s = log.Open(outDir / "events.jsonl"); !s) {
             return Fail(ExitIOFailure, s.Message());
         }
-        Debug::Clear();  // Debug is process-wide: nothing from an earlier run in this process
+        loop = std::make_unique<GameLoop>(*game, Vector2(static_cast<float>(width), static_cast<float>(height)));
         return -1;
     }
 
@@ -133,11 +134,11 @@ namespace {
         InputState input;
         ScriptFrame frame;
         while (runner->NextFrame(input, frame)) {
-            if (const int code = ApplyBefore(frame); code >= 0) {
+            std::optional<CameraPlacement> camera;
+            if (const int code = ApplyBefore(frame, camera); code >= 0) {
                 return code;
             }
-            game->UpdateGame(frame.dt, input, Vector2(static_cast<float>(width), static_cast<float>(height)));
-            for (const RayEvent& e : game->TakeRayEvents()) {
+            for (const RayEvent& e : loop->Step(frame.dt, input, camera)) {
                 ++totals.rays;
                 if (Status s = log.Append(e); !s) {
                     return Fail(ExitIOFailure, s.Message());
@@ -149,13 +150,12 @@ namespace {
                     return code;
                 }
             }
-            Debug::UpdateRenderables(frame.dt);
             totals.frames = runner->FramesRun();
         }
         return Finish();
     }
 
-    int DemoSession::ApplyBefore(const ScriptFrame& frame) {
+    int DemoSession::ApplyBefore(const ScriptFrame& frame, std::optional<CameraPlacement>& camera) {
         for (const ScriptCommand* c : frame.before) {
             if (c->type == ScriptCommandType::Window && (c->width != width || c->height != height)) {
                 width = c->width;
@@ -163,8 +163,9 @@ namespace {
                 if (Status s = renderer->Resize(width, height); !s) {
                     return Fail(ExitBadEnvironment, s.Message());
                 }
+                loop->SetScreenSize(Vector2(static_cast<float>(width), static_cast<float>(height)));
             } else if (c->type == ScriptCommandType::Camera) {
-                game->GetWorld().GetMainCamera().SetPosition(c->position).SetPitch(c->pitch).SetYaw(c->yaw);
+                camera = CameraPlacement{c->position, c->pitch, c->yaw};
             }
         }
         return -1;

@@ -182,6 +182,7 @@ void TutorialGame::UpdateGame(float dt, const InputState& input, const Vector2& 
     }
     UpdateKeys(input.keyboard);
     SelectObject(input, screenSize);
+    UpdateLock(input.keyboard);
     if (selectionObject && input.keyboard.KeyPressed(KeyboardKeys::K)) {
         CastSightRay();
     }
@@ -199,40 +200,34 @@ void TutorialGame::UpdateKeys(const Keyboard& keyboard) {
     if (keyboard.KeyPressed(KeyboardKeys::M)) {
         maskIndex = (maskIndex + 1) % MaskChoices().size();
     }
+    if (keyboard.KeyPressed(KeyboardKeys::Q)) {
+        inSelectionMode = !inSelectionMode;
+    }
 }
 
 bool TutorialGame::SelectObject(const InputState& input, const Vector2& screenSize) {
-    if (input.keyboard.KeyPressed(KeyboardKeys::Q)) {
-        inSelectionMode = !inSelectionMode;
-    }
-    bool selected = false;
     // ButtonPressed, not the tutorial's ButtonDown: one ray per click, not one per held frame.
-    if (inSelectionMode && input.mouse.ButtonPressed(MouseButtons::LEFT)) {
-        // The mouse names a pixel; the ray goes through that pixel's centre.
-        const Vector2 pixel = input.mouse.GetAbsolutePosition();
-        const Ray ray = CollisionDetection::BuildRayFromMouse(world.GetMainCamera(), pixel + Vector2(0.5f, 0.5f),
-                                                              screenSize);
-        RaycastSettings settings;
-        settings.layerMask = GetMouseMask().mask;
-        RayCollision closestCollision;
-        const bool hit = world.RaycastClosest(ray, closestCollision, settings);
-        RecordRay(RayEvent::Source::Mouse, pixel, ray, settings, hit, closestCollision);
-
-        const Vector3 rayEnd = hit ? closestCollision.collidedAt
-                                   : ray.PointAt(world.GetMainCamera().GetFarPlane());
-        Debug::DrawLine(ray.GetPosition(), rayEnd, MouseRayColour, RayLineSeconds);
-        if (hit) {
-            SetSelected(static_cast<GameObject*>(closestCollision.node));
-            selectionDistance = closestCollision.rayDistance;
-            selected = true;
-        } else {
-            SetSelected(nullptr);
-        }
+    if (!inSelectionMode || !input.mouse.ButtonPressed(MouseButtons::LEFT)) {
+        return false;
     }
-    if (input.keyboard.KeyPressed(KeyboardKeys::L) && selectionObject) {
+    // The mouse names a pixel; the ray goes through that pixel's centre.
+    const Vector2 pixel = input.mouse.GetAbsolutePosition();
+    const Ray ray = CollisionDetection::BuildRayFromMouse(world.GetMainCamera(), pixel + Vector2(0.5f, 0.5f), screenSize);
+    RaycastSettings settings;
+    settings.layerMask = GetMouseMask().mask;
+    RayCollision closestCollision;
+    GameObject* hit = CastAndRecord(RayEvent::Source::Mouse, pixel, ray, settings, MouseRayColour, closestCollision);
+    SetSelected(hit);
+    if (hit) {
+        selectionDistance = closestCollision.rayDistance;
+    }
+    return hit != nullptr;
+}
+
+void TutorialGame::UpdateLock(const Keyboard& keyboard) {
+    if (keyboard.KeyPressed(KeyboardKeys::L) && selectionObject) {
         lockedObject = (lockedObject == selectionObject) ? nullptr : selectionObject;
     }
-    return selected;
 }
 
 void TutorialGame::CastSightRay() {
@@ -241,11 +236,7 @@ void TutorialGame::CastSightRay() {
     RaycastSettings settings;
     settings.ignore.push_back(selectionObject);
     RayCollision collision;
-    const bool hit = world.RaycastClosest(ray, collision, settings);
-    RecordRay(RayEvent::Source::Sight, Vector2(), ray, settings, hit, collision);
-    const Vector3 rayEnd = hit ? collision.collidedAt : ray.PointAt(world.GetMainCamera().GetFarPlane());
-    Debug::DrawLine(ray.GetPosition(), rayEnd, SightRayColour, RayLineSeconds);
-    SetSeen(hit ? static_cast<GameObject*>(collision.node) : nullptr);
+    SetSeen(CastAndRecord(RayEvent::Source::Sight, Vector2(), ray, settings, SightRayColour, collision));
 }
 
 void TutorialGame::UpdateLockedCamera() {
@@ -279,8 +270,9 @@ void TutorialGame::PrintHelp() const {
     }
 }
 
-void TutorialGame::RecordRay(RayEvent::Source source, const Vector2& pixel, const Ray& ray,
-                             const RaycastSettings& settings, bool hit, const RayCollision& collision) {
+GameObject* TutorialGame::CastAndRecord(RayEvent::Source source, const Vector2& pixel, const Ray& ray,
+                                        const RaycastSettings& settings, const Vector4& colour, RayCollision& collision) {
+    const bool hit = world.RaycastClosest(ray, collision, settings);
     RayEvent e;
     e.frame = frame;
     e.source = source;
@@ -290,17 +282,21 @@ void TutorialGame::RecordRay(RayEvent::Source source, const Vector2& pixel, cons
     e.layerMask = settings.layerMask;
     e.hitFromInside = settings.hitFromInside;
     e.hit = hit;
-    if (hit) {
-        const auto* o = static_cast<const GameObject*>(collision.node);
-        e.objectName = o->GetName();
-        e.objectID = o->GetWorldID();
-        e.objectLayer = o->GetLayer();
+    GameObject* object = hit ? static_cast<GameObject*>(collision.node) : nullptr;
+    if (object) {
+        e.objectName = object->GetName();
+        e.objectID = object->GetWorldID();
+        e.objectLayer = object->GetLayer();
         e.collision = collision;
         e.collision.node = nullptr;
     }
     pendingEvents.push_back(e);
     lastEvent = e;
     hasLastEvent = true;
+
+    const Vector3 rayEnd = hit ? collision.collidedAt : ray.PointAt(world.GetMainCamera().GetFarPlane());
+    Debug::DrawLine(ray.GetPosition(), rayEnd, colour, RayLineSeconds);
+    return object;
 }
 
 std::vector<RayEvent> TutorialGame::TakeRayEvents() {

@@ -18,10 +18,6 @@
 #include <unordered_map>
 #include <vector>
 
-#ifndef NCL_ASSET_DIR
-#define NCL_ASSET_DIR "Assets/"
-#endif
-
 namespace NCL::CSC8503 {
     // The layers objects of the default world are put on (Further Work 1).
     namespace GameLayer {
@@ -46,12 +42,14 @@ namespace NCL::CSC8503 {
 
         // `seed` fixes the world's layout: the same seed gives the same world every run. The
         // world's triangle mesh (a torus) is read from `assetDir`/Meshes/torus.obj; when that
-        // fails the world is built without it and MissingAssets() says why.
+        // fails the world is built without it and MissingAssets() says why. NCL_ASSET_DIR is
+        // defined by the build (ncl_assets in CSC8503/CMakeLists.txt).
         explicit TutorialGame(unsigned seed = 1234, const std::filesystem::path& assetDir = NCL_ASSET_DIR);
 
-        // One frame: camera (when not in select mode), keys, selection, sight ray, locked camera,
-        // on-screen text. `screenSize` is the window in pixels. Debug lines and text for this
-        // frame are recorded; the caller draws them and then calls Debug::UpdateRenderables(dt).
+        // One frame: camera (when not in select mode), keys (Q toggles select mode), selection,
+        // lock (L), sight ray, locked camera, on-screen text. `screenSize` is the window in
+        // pixels. Debug lines and text for this frame are recorded; GameLoop runs the frame
+        // around this call (camera placement, ageing Debug, taking the ray events).
         void UpdateGame(float dt, const InputState& input, const Maths::Vector2& screenSize);
 
         GameWorld& GetWorld() { return world; }
@@ -78,8 +76,14 @@ namespace NCL::CSC8503 {
         static const std::vector<MaskChoice>& MaskChoices();
 
     protected:
+        // F1, F2, M, and Q (select mode on/off).
         void UpdateKeys(const Keyboard& keyboard);
+        // The tutorial's SelectObject: in select mode, a left click casts a ray from the mouse
+        // and selects what it hits (a miss clears the selection). True when something was
+        // selected this frame.
         bool SelectObject(const InputState& input, const Maths::Vector2& screenSize);
+        // L: locks the camera to the selection, or unlocks it.
+        void UpdateLock(const Keyboard& keyboard);
         void CastSightRay();
         void UpdateLockedCamera();
         void PrintHelp() const;
@@ -95,8 +99,12 @@ namespace NCL::CSC8503 {
         GameObject* AddMeshToWorld(const std::string& name, const Maths::Vector3& position, const Maths::Quaternion& orientation);
         GameObject* AddObject(std::unique_ptr<GameObject> o, const Maths::Vector4& colour);
 
-        void RecordRay(RayEvent::Source source, const Maths::Vector2& pixel, const Ray& ray, const RaycastSettings& settings,
-                       bool hit, const RayCollision& collision);
+        // The one cast path for mouse and sight rays: casts `ray` through the world (closest hit
+        // with `settings`), records a RayEvent, draws the ray in `colour` for RayLineSeconds to
+        // the hit point (to the far plane on a miss). Returns what it hit, or null; `collision`
+        // holds the hit.
+        GameObject* CastAndRecord(RayEvent::Source source, const Maths::Vector2& pixel, const Ray& ray,
+                                  const RaycastSettings& settings, const Maths::Vector4& colour, RayCollision& collision);
         void SetSelected(GameObject* o);
         void SetSeen(GameObject* o);
         void RefreshColour(GameObject* o);

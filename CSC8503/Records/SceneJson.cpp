@@ -1,9 +1,6 @@
 #include "SceneJson.h"
 
-#include "AABBVolume.h"
-#include "CapsuleVolume.h"
-#include "OBBVolume.h"
-#include "SphereVolume.h"
+#include "CollisionVolume.h"
 
 #include <nlohmann/json.hpp>
 
@@ -29,28 +26,24 @@ namespace {
         }
     }
 
+    // A volume's size values (CollisionVolume::Describe) as members of a JSON object.
+    class JsonVolumeWriter final : public VolumeWriter {
+    public:
+        explicit JsonVolumeWriter(json& out) : out(out) {}
+        void Number(const char* key, float value) override { out[key] = value; }
+        void Vector(const char* key, const Vector3& value) override { out[key] = Vec(value); }
+
+    private:
+        json& out;
+    };
+
     json VolumeToJson(const CollisionVolume* v) {
         if (!v) {
             return nullptr;
         }
         json j = {{"type", VolumeTypeName(v->type)}};
-        switch (v->type) {
-            case VolumeType::AABB:
-                j["halfDimensions"] = Vec(static_cast<const AABBVolume*>(v)->GetHalfDimensions());
-                break;
-            case VolumeType::OBB:
-                j["halfDimensions"] = Vec(static_cast<const OBBVolume*>(v)->GetHalfDimensions());
-                break;
-            case VolumeType::Sphere:
-                j["radius"] = static_cast<const SphereVolume*>(v)->GetRadius();
-                break;
-            case VolumeType::Capsule:
-                j["halfHeight"] = static_cast<const CapsuleVolume*>(v)->GetHalfHeight();
-                j["radius"] = static_cast<const CapsuleVolume*>(v)->GetRadius();
-                break;
-            default:
-                break;
-        }
+        JsonVolumeWriter writer(j);
+        v->Describe(writer);
         return j;
     }
 }

@@ -1,11 +1,8 @@
 # The scene renderer: GameTechRenderer (world + Debug lines/text + cursor, pick map) over the
-# OGLScene layer (Plugins/OpenGLRendering/Scene), and render-scene, which renders the default
-# TutorialGame world to a PNG.
-if(NOT TARGET OpenGLRendering)
-    return()
-endif()
+# OGLScene layer (Plugins/OpenGLRendering/Scene). It reads a GameWorld and never the game: the
+# game's choices (which layer is the floor) come in as options.
 if(NOT TARGET OGLScene)
-    add_subdirectory(${PROJECT_SOURCE_DIR}/Plugins/OpenGLRendering/Scene ${CMAKE_BINARY_DIR}/OGLScene)
+    return()
 endif()
 
 add_library(GameTechRenderer STATIC
@@ -13,7 +10,4 @@ add_library(GameTechRenderer STATIC
     OverlayGeometry.cpp
 )
 target_include_directories(GameTechRenderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(GameTechRenderer PUBLIC OGLScene OpenGLRendering CSC8503Game CSC8503Common PRIVATE ncl_warnings)
-
-add_executable(render-scene ${CMAKE_CURRENT_SOURCE_DIR}/../RenderTool.cpp)
-target_link_libraries(render-scene PRIVATE GameTechRenderer ncl_warnings)
+target_link_libraries(GameTechRenderer PUBLIC OGLScene OpenGLRendering CSC8503Common ncl_assets PRIVATE ncl_warnings)

@@ -1,12 +1,8 @@
 #include "GameTechRenderer.h"
 
-#include "AABBVolume.h"
-#include "CapsuleVolume.h"
+#include "CollisionVolume.h"
 #include "Debug.h"
-#include "MeshVolume.h"
-#include "OBBVolume.h"
 #include "OverlayGeometry.h"
-#include "SphereVolume.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -32,55 +28,16 @@ namespace {
         }
     };
 
-    // The world-space box around an object's volume (conservative for rotated shapes).
-    Bounds ObjectBounds(const GameObject& o) {
-        const CollisionVolume* v = o.GetBoundingVolume();
-        const Vector3 p = o.GetTransform().GetPosition();
-        const Matrix4 r(o.GetTransform().GetOrientation());
-        Vector3 extent;
-        switch (v->type) {
-            case VolumeType::AABB:
-                extent = static_cast<const AABBVolume*>(v)->GetHalfDimensions();
-                break;
-            case VolumeType::OBB: {
-                const Vector3 h = static_cast<const OBBVolume*>(v)->GetHalfDimensions();
-                for (int axis = 0; axis < 3; ++axis) {
-                    extent += Vector3::Abs(r.GetColumn(axis).ToVector3()) * h[axis];
-                }
-                break;
-            }
-            case VolumeType::Sphere: {
-                const float rad = static_cast<const SphereVolume*>(v)->GetRadius();
-                extent = Vector3(rad, rad, rad);
-                break;
-            }
-            case VolumeType::Capsule: {
-                const float hh = std::max(static_cast<const CapsuleVolume*>(v)->GetHalfHeight(),
-                                          static_cast<const CapsuleVolume*>(v)->GetRadius());
-                extent = Vector3(hh, hh, hh);
-                break;
-            }
-            case VolumeType::Mesh: {
-                // The rotated local box, conservative: its half size along each world axis.
-                const TriangleMesh& mesh = static_cast<const MeshVolume*>(v)->GetMesh();
-                const Vector3 centre = (mesh.BoundsMin() + mesh.BoundsMax()) * 0.5f;
-                const Vector3 h = (mesh.BoundsMax() - mesh.BoundsMin()) * 0.5f;
-                for (int axis = 0; axis < 3; ++axis) {
-                    extent += Vector3::Abs(r.GetColumn(axis).ToVector3()) * h[axis];
-                }
-                Bounds b;
-                const Vector3 c = p + r.TransformDirection(centre);
-                b.Add(c - extent);
-                b.Add(c + extent);
-                return b;
-            }
-            default:
-                break;
+    // The world-space box around an object's volume (CollisionVolume::WorldBounds); false when
+    // the volume has no finite box.
+    bool ObjectBounds(const GameObject& o, Bounds& out) {
+        VolumeBounds box;
+        if (!o.GetBoundingVolume()->WorldBounds(o.GetTransform(), box)) {
+            return false;
         }
-        Bounds b;
-        b.Add(p - extent);
-        b.Add(p + extent);
-        return b;
+        out.Add(box.centre - box.halfExtents);
+        out.Add(box.centre + box.halfExtents);
+        return true;
     }
 
     void SetMatrix(const GLFunctions& gl, GLint location, const Matrix4& m) {
@@ -197,37 +154,29 @@ std::vector<GameTechRenderer::DrawItem> GameTechRenderer::CollectDrawItems(const
         if (!o.IsActive() || !v) {
             continue;
         }
+        const VolumeDrawing d = v->Drawing();
         const Transform& t = o.GetTransform();
         const Matrix4 translation = Matrix4::Translation(t.GetPosition());
-        const Matrix4 rotation(t.GetOrientation());
-        switch (v->type) {
-            case VolumeType::AABB:
-                items.push_back({&o, &cubeMesh,
-                                 translation * Matrix4::Scale(static_cast<const AABBVolume*>(v)->GetHalfDimensions())});
+        const Matrix4 placed = d.rotates ? translation * Matrix4(t.GetOrientation()) : translation;
+        switch (d.shape) {
+            case VolumeDrawing::Shape::Cube:
+                items.push_back({&o, &cubeMesh, placed * Matrix4::Scale(d.scale)});
                 break;
-            case VolumeType::OBB:
-                items.push_back({&o, &cubeMesh, translation * rotation *
-                                                    Matrix4::Scale(static_cast<const OBBVolume*>(v)->GetHalfDimensions())});
+            case VolumeDrawing::Shape::Sphere:
+                items.push_back({&o, &sphereMesh, placed * Matrix4::Scale(d.scale)});
                 break;
-            case VolumeType::Sphere: {
-                const float r = static_cast<const SphereVolume*>(v)->GetRadius();
-                items.push_back({&o, &sphereMesh, translation * rotation * Matrix4::Scale(Vector3(r, r, r))});
-                break;
-            }
-            case VolumeType::Capsule: {
-                const auto* c = static_cast<const CapsuleVolume*>(v);
-                if (const OGLMesh* mesh = CapsuleMesh(c->GetHalfHeight(), c->GetRadius())) {
-                    items.push_back({&o, mesh, translation * rotation});
+            case VolumeDrawing::Shape::Capsule:
+                if (const OGLMesh* mesh = CapsuleMesh(d.capsuleHalfHeight, d.capsuleRadius)) {
+                    items.push_back({&o, mesh, placed});
                 }
                 break;
-            }
-            case VolumeType::Mesh:
-                if (const OGLMesh* mesh = TriangleMeshDrawing(static_cast<const MeshVolume*>(v)->GetSharedMesh())) {
-                    items.push_back({&o, mesh, translation * rotation});
+            case VolumeDrawing::Shape::TriangleMesh:
+                if (const OGLMesh* mesh = d.mesh ? TriangleMeshDrawing(d.mesh) : nullptr) {
+                    items.push_back({&o, mesh, placed});
                 }
                 break;
-            default:
-                break;  // compound volumes are not drawn
+            case VolumeDrawing::Shape::None:
+                break;  // not drawn (compound volumes)
         }
     }
     return items;
@@ -238,7 +187,10 @@ void GameTechRenderer::FitLight(const std::vector<DrawItem>& items) {
     Bounds casters;
     Bounds all;
     for (const DrawItem& item : items) {
-        const Bounds b = ObjectBounds(*item.object);
+        Bounds b;
+        if (!ObjectBounds(*item.object, b)) {
+            continue;
+        }
         all.Add(b.min);
         all.Add(b.max);
         if (item.object->GetLayer() != options.floorLayer) {

@@ -10,16 +10,18 @@
 //   Image pick;  s = r->RenderPickMap(world, pick);
 //   int id = GameTechRenderer::PickIDAt(pick, x, y);           // world ID, -1 background
 //
-// What is drawn. Every active object with a collision volume, by volume type, at the VOLUME's
-// size and the object's position (and orientation, except for an AABB, which never rotates), so
-// the drawing is what a ray hits: AABB/OBB as a box of the half dimensions, sphere of the
-// radius, capsule built for its half height and radius. The Transform's scale is not used (with
-// TutorialGame's scales it would give the same sizes for boxes and spheres). Objects without a
-// volume are not drawn. Lighting: Blinn-Phong, one directional light plus a sky/ground ambient,
-// shadow mapped (depth map from the light fitted to the non-floor objects, 3x3 PCF). Colour is
-// the object's colour times the checkerboard texture: fully on objects of the floor layer (in
-// world-space squares), faintly elsewhere. Debug lines are screen-space quads (2.5 px at 720
-// rows, scaled with the height), depth tested; Debug::Print text in the tutorial's 0-100
+// What is drawn. Every active object with a collision volume, as the volume's Drawing() says
+// (CollisionVolume.h: one of the renderer's unit shapes scaled, or a mesh made for the volume's
+// values), at the VOLUME's size and the object's position (and orientation, except for an AABB,
+// which never rotates), so the drawing is what a ray hits: AABB/OBB as a box of the half
+// dimensions, sphere of the radius, capsule built for its half height and radius. The
+// Transform's scale is not used (with TutorialGame's scales it would give the same sizes for
+// boxes and spheres). Objects without a volume are not drawn. Lighting: Blinn-Phong, one
+// directional light plus a sky/ground ambient, shadow mapped (3x3 PCF; the light's box is fitted
+// to the non-floor objects' CollisionVolume::WorldBounds, the box the world's BVH indexes).
+// Colour is the object's colour times the checkerboard texture: fully on objects of the floor
+// layer (in world-space squares), faintly elsewhere. Debug lines are screen-space quads (2.5 px
+// at 720 rows, scaled with the height), depth tested; Debug::Print text in the tutorial's 0-100
 // coordinates, with its colour and a dark outline; the cursor arrow on top of everything.
 //
 // Output is deterministic for a given driver: the same world gives byte-identical pixels.
@@ -43,11 +45,6 @@
 #include "OGLShader.h"
 #include "OGLTexture.h"
 #include "Status.h"
-#include "TutorialGame.h"
-
-#ifndef NCL_ASSET_DIR
-#define NCL_ASSET_DIR "Assets/"
-#endif
 
 namespace NCL::CSC8503 {
     struct GameTechRendererOptions {
@@ -55,14 +52,16 @@ namespace NCL::CSC8503 {
         int height = 720;
         int samples = 4;             // MSAA for the picture (the pick map is never multisampled)
         int shadowMapSize = 2048;
-        // Holds Shaders/ and Textures/ (never the current directory unless asked).
+        // Holds Shaders/ and Textures/ (never the current directory unless asked). NCL_ASSET_DIR is
+        // defined by the build (ncl_assets in CSC8503/CMakeLists.txt).
         std::filesystem::path assetDir = NCL_ASSET_DIR;
         Maths::Vector4 skyColour{0.53f, 0.72f, 0.90f, 1.0f};
         // The direction light travels (towards the scene); normalised on use.
         Maths::Vector3 lightDirection{0.45f, -1.0f, -0.3f};
         Maths::Vector3 lightColour{0.85f, 0.82f, 0.75f};
-        // Objects on this layer get the full checkerboard and do not set the shadow map's extent.
-        int floorLayer = GameLayer::Floor;
+        // Objects on this layer get the full checkerboard and do not set the shadow map's extent;
+        // none when empty. The game says which layer is its floor (TutorialGame: GameLayer::Floor).
+        std::optional<int> floorLayer;
         float objectTextureStrength = 0.12f;  // how much checkerboard shows on other objects
         float floorSquareSize = 4.0f;         // world units per checkerboard square on the floor
     };

@@ -3,6 +3,7 @@ add_library(CSC8503Script STATIC
     EditDistance.cpp
     ScriptCommand.cpp
     ScriptLexer.cpp
+    ScriptLoad.cpp
     ScriptOutputNames.cpp
     ScriptParser.cpp
     ScriptRunner.cpp

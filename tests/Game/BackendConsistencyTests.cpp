@@ -19,7 +19,6 @@ namespace BackendConsistencyTests {
             why = s.Message();
             return false;
         }
-        Debug::Clear();
         TutorialGame game;
         GameRenderTestSupport::Click(game, Vector2(406, 244));
         Debug::DrawLine(Vector3(-20, 12, 40), Vector3(35, 10, -5), Debug::YELLOW);
@@ -27,7 +26,6 @@ namespace BackendConsistencyTests {
         f.cursor = Vector2(406, 244);
         s = renderer->Render(game.GetWorld(), f);
         if (s) s = renderer->ReadPixels(out);
-        Debug::Clear();
         if (!s) {
             why = s.Message();
             return false;

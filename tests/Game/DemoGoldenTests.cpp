@@ -31,7 +31,6 @@ TEST(DemoGolden, SelectionAndSightRay_FrontAndSide) {
     //   demo-sight.png: obb-2-4 green, cube-3-6 magenta, the magenta sight ray between them
     //   demo-side.png:  the same moment from the side: the yellow mouse ray to obb-2-4
     NCL_DEMO_BACKEND_OR_SKIP(backend);
-    Debug::Clear();
     DemoOptions options;
     options.script = DemoSupport::Script("golden.txt").string();
     options.outDir = DemoSupport::FreshOutDir("golden").string();
@@ -49,5 +48,4 @@ TEST(DemoGolden, SelectionAndSightRay_FrontAndSide) {
         EXPECT_EQ(image.height, 360);
         GoldenCompare::ExpectMatchesGolden(renderer, image, name);
     }
-    Debug::Clear();
 }

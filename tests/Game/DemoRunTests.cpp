@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "DemoSupport.h"
+#include "ScriptParser.h"
 
 using namespace NCL;
 using namespace NCL::CSC8503;
@@ -117,7 +118,8 @@ using DemoRunTests::ReadLines;
 
 TEST(DemoRun, DefaultDemo_Succeeds_WritesEveryPictureAndOneLogLinePerRay) {
     // Assets/Scripts/demo.txt, as a user runs it: exit 0, each screenshot/pickmap it names, and
-    // events.jsonl with one well-formed line per ray (the count also replayed without GL).
+    // events.jsonl with one well-formed line per ray: one mouse ray per click of the script, at
+    // its pixel and in its order, and one sight ray per K tap.
     NCL_DEMO_BACKEND_OR_SKIP(backend);
     DemoOptions options;
     options.outDir = DemoSupport::FreshOutDir("default").string();
@@ -145,7 +147,30 @@ TEST(DemoRun, DefaultDemo_Succeeds_WritesEveryPictureAndOneLogLinePerRay) {
     const std::vector<std::string> lines = ReadLines(fs::path(options.outDir) / "events.jsonl");
     const long rays = DemoRunTests::SummaryRays(r.out);
     EXPECT_EQ(static_cast<long>(lines.size()), rays) << r.out;
-    EXPECT_EQ(static_cast<long>(lines.size()), DemoSupport::ReplayRayCount(defaultScript));
+    // demo.txt taps Q before its first click and toggles it twice (off, on) around the camera
+    // flight with no click between, so every click is a left click in select mode; its one K tap
+    // comes with a selection. Hence: mouse rays = clicks, sight rays = K taps.
+    std::vector<Vector2> clicks;
+    long kTaps = 0;
+    for (const ScriptCommand& c : parsed.script.commands) {
+        if (c.type == ScriptCommandType::Click) {
+            ASSERT_EQ(c.button, MouseButtons::LEFT);
+            ASSERT_TRUE(c.hasPoint);
+            clicks.push_back(c.point);
+        }
+        kTaps += c.type == ScriptCommandType::Tap && c.key == KeyboardKeys::K;
+    }
+    std::vector<Vector2> mousePixels;
+    long sightRays = 0;
+    for (const std::string& line : lines) {
+        const json e = json::parse(line, nullptr, false);
+        if (e.value("source", "") == "mouse" && e["mousePixel"].is_array()) {
+            mousePixels.emplace_back(e["mousePixel"][0].get<float>(), e["mousePixel"][1].get<float>());
+        }
+        sightRays += e.value("source", "") == "sight";
+    }
+    EXPECT_EQ(mousePixels, clicks);
+    EXPECT_EQ(sightRays, kTaps);
     std::set<std::string> sources;
     int previousFrame = 0;
     for (size_t i = 0; i < lines.size(); ++i) {

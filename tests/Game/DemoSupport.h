@@ -1,8 +1,7 @@
 #pragma once
 // Shared by the tests that run the demo in-process (RunDemo): paths to the test scripts and a
 // fresh output folder under the build tree, a Mesa backend to run on (or a skip with the
-// reason), stdout/stderr captured around a run, and a GL-free replay of a script through
-// TutorialGame that counts the rays independently of the demo.
+// reason), and stdout/stderr captured around a run (RunDemo's GameLoop starts Debug empty).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -13,8 +12,6 @@
 #include "DemoRun.h"
 #include "GameRenderTestSupport.h"
 #include "HeadlessContext.h"
-#include "ScriptRunner.h"
-#include "TutorialGame.h"
 
 namespace DemoSupport {
     inline std::filesystem::path Script(const std::string& name) {
@@ -44,7 +41,6 @@ namespace DemoSupport {
 
     inline RunResult Run(const NCL::CSC8503::DemoOptions& options) {
         RunResult r;
-        NCL::Debug::Clear();  // Debug is process-wide: no lines left from an earlier run
         std::fflush(stdout);
         testing::internal::CaptureStdout();
         testing::internal::CaptureStderr();
@@ -53,35 +49,7 @@ namespace DemoSupport {
         std::fflush(stderr);
         r.err = testing::internal::GetCapturedStderr();
         r.out = testing::internal::GetCapturedStdout();
-        NCL::Debug::Clear();
         return r;
-    }
-
-    // Plays `script` through TutorialGame without GL, as the demo's loop does, and returns how
-    // many rays the game cast (-1 when the script does not parse).
-    inline long ReplayRayCount(const std::filesystem::path& script) {
-        using namespace NCL::CSC8503;
-        ScriptParseResult parsed = LoadScript(script.string());
-        if (!parsed.Ok()) return -1;
-        const NCL::Maths::Vector2 screen(float(parsed.script.windowWidth), float(parsed.script.windowHeight));
-        TutorialGame game;
-        ScriptRunner runner(std::move(parsed.script));
-        NCL::InputState input;
-        ScriptFrame frame;
-        long rays = 0;
-        NCL::Debug::Clear();
-        while (runner.NextFrame(input, frame)) {
-            for (const ScriptCommand* c : frame.before) {
-                if (c->type == ScriptCommandType::Camera) {
-                    game.GetWorld().GetMainCamera().SetPosition(c->position).SetPitch(c->pitch).SetYaw(c->yaw);
-                }
-            }
-            game.UpdateGame(frame.dt, input, screen);
-            rays += static_cast<long>(game.TakeRayEvents().size());
-            NCL::Debug::UpdateRenderables(frame.dt);
-        }
-        NCL::Debug::Clear();
-        return rays;
     }
 }
 

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "Debug.h"
+#include "GameLoop.h"
 #include "GameTechRenderer.h"
 #include "Rendering/RenderingTestSupport.h"
 #include "TutorialGame.h"
@@ -32,28 +32,23 @@ namespace GameRenderTestSupport {
         NCL::CSC8503::GameTechRendererOptions options;
         options.width = width;
         options.height = height;
+        options.floorLayer = NCL::CSC8503::GameLayer::Floor;
         return NCL::CSC8503::GameTechRenderer::Create(ctx, options, out);
     }
 
-    // One frame of the game with `setup` applied to the input first; the input's frame state is
-    // advanced afterwards, as a game loop does.
-    template <typename F>
-    void Step(NCL::CSC8503::TutorialGame& game, NCL::InputState& input, F&& setup, int width = Width, int height = Height) {
-        setup(input);
-        game.UpdateGame(1.0f / 60.0f, input, NCL::Maths::Vector2(static_cast<float>(width), static_cast<float>(height)));
-    }
-
-    // Enters select mode and left-clicks `pixel` (two frames). Debug text of the last frame stays.
+    // Starts a run of `game` (a GameLoop, so Debug starts empty), enters select mode and
+    // left-clicks `pixel` (two frames of the window Width x Height). The click frame's Debug lines
+    // and text stay, as a loop leaves them for drawing.
     inline void Click(NCL::CSC8503::TutorialGame& game, const NCL::Maths::Vector2& pixel) {
+        NCL::CSC8503::GameLoop loop(game, NCL::Maths::Vector2(static_cast<float>(Width), static_cast<float>(Height)));
         NCL::InputState input;
-        Step(game, input, [](NCL::InputState& in) { in.keyboard.SetKeyState(NCL::KeyboardKeys::Q, true); });
-        NCL::Debug::UpdateRenderables(1.0f / 60.0f);
+        input.keyboard.SetKeyState(NCL::KeyboardKeys::Q, true);
+        loop.Step(1.0f / 60.0f, input);
         input.UpdateFrameState();
-        Step(game, input, [&](NCL::InputState& in) {
-            in.keyboard.SetKeyState(NCL::KeyboardKeys::Q, false);
-            in.mouse.SetAbsolutePosition(pixel);
-            in.mouse.SetButtonState(NCL::MouseButtons::LEFT, true);
-        });
+        input.keyboard.SetKeyState(NCL::KeyboardKeys::Q, false);
+        input.mouse.SetAbsolutePosition(pixel);
+        input.mouse.SetButtonState(NCL::MouseButtons::LEFT, true);
+        loop.Step(1.0f / 60.0f, input);
     }
 }
 

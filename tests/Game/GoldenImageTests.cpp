@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "GameRenderTestSupport.h"
+#include "GameLoop.h"
 #include "GoldenCompare.h"
 #include "ImageReader.h"
 #include "PNGWriter.h"
@@ -41,7 +42,6 @@ namespace GoldenImageTests {
 
 TEST(GoldenImage, DefaultScene) {
     NCL_GAME_RENDERER_OR_SKIP(ctx, renderer);
-    Debug::Clear();
     TutorialGame game;
     GoldenImageTests::ExpectMatchesGolden(*ctx, GoldenImageTests::Render(*renderer, game.GetWorld(), GoldenImageTests::SceneOnly()),
                                           "default_scene");
@@ -50,45 +50,40 @@ TEST(GoldenImage, DefaultScene) {
 TEST(GoldenImage, SelectedObject) {
     // A left click on a cube in the front row: it turns green.
     NCL_GAME_RENDERER_OR_SKIP(ctx, renderer);
-    Debug::Clear();
     TutorialGame game;
     GameRenderTestSupport::Click(game, Vector2(406, 244));
     ASSERT_NE(game.GetSelectedObject(), nullptr);
     EXPECT_EQ(game.GetSelectedObject()->GetColour(), TutorialGame::SelectedColour);
     GoldenImageTests::ExpectMatchesGolden(*ctx, GoldenImageTests::Render(*renderer, game.GetWorld(), GoldenImageTests::SceneOnly()),
                                           "selected_object");
-    Debug::Clear();
 }
 
 TEST(GoldenImage, DebugRay) {
     // A yellow ray across the grid, a magenta one ending in a cube, and an axis cross.
     NCL_GAME_RENDERER_OR_SKIP(ctx, renderer);
-    Debug::Clear();
     TutorialGame game;
+    GameLoop loop(game, Vector2(GameRenderTestSupport::Width, GameRenderTestSupport::Height));  // Debug empty
     Debug::DrawLine(Vector3(-20, 12, 40), Vector3(35, 10, -5), Debug::YELLOW, 3.0f);
     Debug::DrawLine(Vector3(-10, 10, 10), Vector3(0, 10, 0), Debug::MAGENTA);
     Debug::DrawAxisLines(Matrix4::Translation(Vector3(-8, 4, 30)), 6.0f);
     RenderFrameOptions f;
     f.debugText = false;
     GoldenImageTests::ExpectMatchesGolden(*ctx, GoldenImageTests::Render(*renderer, game.GetWorld(), f), "debug_ray");
-    Debug::Clear();
 }
 
 TEST(GoldenImage, Text) {
     NCL_GAME_RENDERER_OR_SKIP(ctx, renderer);
-    Debug::Clear();
     TutorialGame game;
+    GameLoop loop(game, Vector2(GameRenderTestSupport::Width, GameRenderTestSupport::Height));  // Debug empty
     Debug::Print("Selected: cube-0-6 (61.70)", Vector2(5, 5), Vector4(0.2f, 1.0f, 0.2f, 1.0f));
     Debug::Print("Sees: sphere-3-4", Vector2(5, 10), Debug::MAGENTA);
     Debug::Print("Press Q to change to select mode!", Vector2(5, 85), Debug::WHITE);
     Debug::Print("Mouse ray layers (M): all", Vector2(5, 90), Debug::YELLOW);
     GoldenImageTests::ExpectMatchesGolden(*ctx, GoldenImageTests::Render(*renderer, game.GetWorld(), {}), "text");
-    Debug::Clear();
 }
 
 TEST(GoldenImage, Cursor) {
     NCL_GAME_RENDERER_OR_SKIP(ctx, renderer);
-    Debug::Clear();
     TutorialGame game;
     RenderFrameOptions f = GoldenImageTests::SceneOnly();
     f.cursor = Vector2(320, 180);
@@ -97,8 +92,8 @@ TEST(GoldenImage, Cursor) {
 
 TEST(GoldenImage, SameSceneTwice_ByteIdentical) {
     NCL_GAME_RENDERER_OR_SKIP(ctx, renderer);
-    Debug::Clear();
     TutorialGame game;
+    GameLoop loop(game, Vector2(GameRenderTestSupport::Width, GameRenderTestSupport::Height));  // Debug empty
     Debug::DrawLine(Vector3(-20, 12, 40), Vector3(35, 10, -5), Debug::YELLOW);
     Debug::Print("determinism", Vector2(5, 5));
     RenderFrameOptions f;
@@ -106,5 +101,4 @@ TEST(GoldenImage, SameSceneTwice_ByteIdentical) {
     const Image a = GoldenImageTests::Render(*renderer, game.GetWorld(), f);
     const Image b = GoldenImageTests::Render(*renderer, game.GetWorld(), f);
     EXPECT_TRUE(a.rgba == b.rgba);
-    Debug::Clear();
 }

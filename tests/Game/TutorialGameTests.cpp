@@ -1,6 +1,6 @@
 // TutorialGame without GL: the world it builds, the camera, and each key and click, driven frame
-// by frame through an InputState as a game loop does (set the input, UpdateGame, age the debug
-// lines, start the next input frame). Pixels are found, not guessed: an object's centre is
+// by frame through GameLoop as the demo is (set the input, GameLoop::Step, start the next input
+// frame). Pixels are found, not guessed: an object's centre is
 // projected with the camera's matrices and the pick is confirmed with BuildRayFromMouse +
 // RaycastClosest before a test relies on it. The window is 640x360 throughout.
 #include <gtest/gtest.h>
@@ -13,6 +13,7 @@
 
 #include "CollisionDetection.h"
 #include "Debug.h"
+#include "GameLoop.h"
 #include "TutorialGame.h"
 
 using namespace NCL;
@@ -27,20 +28,19 @@ namespace TutorialGameTests {
     // kept (Debug drops text when the frame ends), and every ray event is collected.
     struct Driver {
         TutorialGame game;
+        GameLoop loop;  // a run: Debug starts empty
         InputState input;
         std::vector<RayEvent> events;
         std::vector<Debug::DebugStringEntry> text;  // the latest frame's text
         std::vector<Debug::DebugLineEntry> lines;   // the latest frame's lines, before ageing
 
-        explicit Driver(unsigned seed = 1234) : game(seed) {}
+        explicit Driver(unsigned seed = 1234) : game(seed), loop(game, Screen) {}
 
         void Frame(const std::function<void(InputState&)>& change = {}) {
             if (change) change(input);
-            game.UpdateGame(Dt, input, Screen);
-            for (RayEvent& e : game.TakeRayEvents()) events.push_back(e);
+            for (const RayEvent& e : loop.Step(Dt, input)) events.push_back(e);
             text = Debug::GetDebugStrings();
             lines = Debug::GetDebugLines();
-            Debug::UpdateRenderables(Dt);
             input.UpdateFrameState();
         }
         void Frames(int n) {
@@ -110,12 +110,8 @@ namespace TutorialGameTests {
         return std::fabs(a.x - b.x) <= tol && std::fabs(a.y - b.y) <= tol && std::fabs(a.z - b.z) <= tol;
     }
 
-    // A fixture that clears the global debug lists first and last.
-    class TutorialGameTest : public ::testing::Test {
-    protected:
-        void SetUp() override { Debug::Clear(); }
-        void TearDown() override { Debug::Clear(); }
-    };
+    // The tests' fixture; each Driver starts a run (GameLoop), which empties Debug.
+    using TutorialGameTest = ::testing::Test;
 }
 
 using TutorialGameTests::Driver;

@@ -4,24 +4,22 @@
 #                     crash ever found stays fixed; FuzzReplay.EveryFolderHasItsFiles counts them.
 #   fuzz-<target>     with -DNCL_BUILD_FUZZERS=ON and clang (preset "fuzz"): libFuzzer binaries;
 #                     run_all.sh runs each for a while.
-if(NOT TARGET CSC8503Script OR NOT TARGET OpenGLRendering)
+if(NOT TARGET CSC8503Script OR NOT TARGET CSC8503Records OR NOT TARGET NCLFileIO)
     return()
 endif()
 find_package(nlohmann_json REQUIRED)
 
-# Only what the targets exercise: the script library, the image reader, the OBJ loader and the JSON writer
-# (SceneJson.cpp, compiled here so that the fuzzers do not pull in the game and the renderer).
+# Only what the targets exercise: the script library, the image reader (FileIO), the OBJ loader and
+# the JSON writer (CSC8503Records), none of them GL, the game or the renderer.
 add_library(ncl_fuzz_targets STATIC
     targets/FuzzFailure.cpp
     targets/ScriptFuzzTarget.cpp
     targets/ImageFuzzTarget.cpp
     targets/JsonFuzzTarget.cpp
-    targets/ObjFuzzTarget.cpp
-    ${PROJECT_SOURCE_DIR}/CSC8503/Demo/SceneJson.cpp)
-target_include_directories(ncl_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/targets
-    ${PROJECT_SOURCE_DIR}/CSC8503/Demo ${PROJECT_SOURCE_DIR}/CSC8503/Game)
-target_link_libraries(ncl_fuzz_targets PUBLIC CSC8503Script OpenGLRendering CSC8503Common
-    nlohmann_json::nlohmann_json PRIVATE ncl_warnings)
+    targets/ObjFuzzTarget.cpp)
+target_include_directories(ncl_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/targets)
+target_link_libraries(ncl_fuzz_targets PUBLIC CSC8503Script CSC8503Records NCLFileIO CSC8503Common
+    PRIVATE ncl_warnings)
 
 if(NCL_BUILD_TESTS)
     add_executable(FuzzReplayTests FuzzReplayTests.cpp)

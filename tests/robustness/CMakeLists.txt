@@ -30,4 +30,4 @@ endforeach()
 
 
 ncl_add_test_area(RobustnessTests ExtremeObjectsTests.cpp)
-target_link_libraries(RobustnessTests PRIVATE GameTechRenderer)
+target_link_libraries(RobustnessTests PRIVATE GameTechRenderer CSC8503Game)
