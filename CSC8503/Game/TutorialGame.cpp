@@ -6,6 +6,7 @@
 #include "MeshVolume.h"
 #include "OBJLoader.h"
 #include "OBBVolume.h"
+#include "Sampler.h"
 #include "SphereVolume.h"
 
 #include <cmath>
@@ -74,10 +75,13 @@ void TutorialGame::InitMixedGridWorld(int numRows, int numCols, float rowSpacing
     // The tutorial's grid picks cube or sphere with rand(); a seeded generator makes every run
     // the same. Every seventh cell holds a rotated cube (OBB) or a capsule so that every volume
     // type can be clicked.
+    // The project sampler (Sampler.h), not std:: distributions, so that the world is the same on
+    // every standard library. OBBs are tilted at most 10 degrees, near level, so that sight rays
+    // cross the grid.
     std::mt19937 rng(seed);
-    std::uniform_int_distribution<int> coin(0, 1);
-    std::uniform_real_distribution<float> yaw(0.0f, 360.0f);
-    std::uniform_real_distribution<float> tilt(-10.0f, 10.0f);  // near level, so sight rays cross the grid
+    auto coin = [&rng]() { return UniformInt(rng, 0, 1); };
+    auto yaw = [&rng]() { return Uniform(rng, 0.0f, 360.0f); };
+    auto tilt = [&rng]() { return Uniform(rng, -10.0f, 10.0f); };
     const float sphereRadius = 1.0f;
     const Vector3 cubeDims(1, 1, 1);
     for (int x = 0; x < numCols; ++x) {
@@ -85,12 +89,12 @@ void TutorialGame::InitMixedGridWorld(int numRows, int numCols, float rowSpacing
             const Vector3 position(x * colSpacing, 10.0f, z * rowSpacing);
             char name[32];
             const bool special = (x * numRows + z) % 7 == 3;
-            const bool heads = coin(rng) != 0;
+            const bool heads = coin() != 0;
             if (special && heads) {
                 std::snprintf(name, sizeof name, "obb-%d-%d", x, z);
-                const float pitch = tilt(rng);
-                const float roll = tilt(rng);
-                const Quaternion q = Quaternion::EulerAnglesToQuaternion(pitch, yaw(rng), roll);
+                const float pitch = tilt();
+                const float roll = tilt();
+                const Quaternion q = Quaternion::EulerAnglesToQuaternion(pitch, yaw(), roll);
                 AddOBBToWorld(name, position, cubeDims, q);
             } else if (special) {
                 std::snprintf(name, sizeof name, "capsule-%d-%d", x, z);
