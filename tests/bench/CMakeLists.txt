@@ -15,6 +15,7 @@ endif()
 
 add_executable(raycast-bench
     RaycastBench.cpp
+    BenchOptions.cpp
     BenchScene.cpp
     Agreement.cpp
     AllocationCounter.cpp

@@ -1,0 +1,118 @@
+#include "BenchOptions.h"
+
+#include "BenchScene.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace {
+    using RaycastBench::EmbreeQuality;
+
+    void PrintHelp() {
+        std::puts(
+            "raycast-bench [options]\n"
+            "  --sizes LIST        object counts, comma separated (1k,10k,100k,1M; default all four)\n"
+            "  --rays N            incoherent rays (default 200k)\n"
+            "  --camera WxH        coherent primary rays, one per pixel (default 1280x720)\n"
+            "  --repeats R         timed passes per engine, the median is reported (default 3)\n"
+            "  --budget S          longest timed pass of one engine before its ray count is cut (default 30 s)\n"
+            "  --embree-quality Q  medium (default) or high\n"
+            "  --no-bullet-optimize  leave Bullet's dbvt as built by insertion (default: optimize())\n"
+            "  --bullet-gjk        Bullet's GJK ray/convex cast instead of its default sub-simplex one\n"
+            "  --seed N            scene and ray seed\n"
+            "  --mismatches K      print the first K disagreeing rays of each pair (to stderr)\n"
+            "  --skip LIST         leave engines out: exhaustive, batch, bullet, embree (comma separated)\n"
+            "  --quick             smoke run: 1k objects, 2k rays, 160x90 camera, one pass; exit status 1\n"
+            "                      when ours differs from the exhaustive loop at all, from Embree other than\n"
+            "                      by near ties, grazing and edge rays, or from Bullet on more than 0.5%\n"
+            "                      of the rays without such a reason");
+    }
+}
+
+using namespace RaycastBench;
+
+std::optional<Options> RaycastBench::ParseOptions(int argc, char** argv) {
+        Options o;
+        for (int i = 0; i < argc; ++i) {
+            if (i) {
+                o.commandLine.push_back(' ');
+            }
+            o.commandLine.append(argv[i]);
+        }
+        auto value = [&](int& i) -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+        for (int i = 1; i < argc; ++i) {
+            const std::string a = argv[i];
+            if (a == "--help" || a == "-h") {
+                PrintHelp();
+                return std::nullopt;
+            } else if (a == "--quick") {
+                o.quick = true;
+            } else if (a == "--sizes") {
+                o.sizes.clear();
+                std::stringstream list(value(i));
+                for (std::string item; std::getline(list, item, ',');) {
+                    const std::size_t n = ParseCount(item);
+                    if (n == 0) {
+                        std::fprintf(stderr, "raycast-bench: --sizes: cannot read '%s'\n", item.c_str());
+                        return std::nullopt;
+                    }
+                    o.sizes.push_back(n);
+                }
+            } else if (a == "--rays") {
+                o.incoherentRays = ParseCount(value(i));
+            } else if (a == "--camera") {
+                const std::string v = value(i);
+                if (std::sscanf(v.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width <= 0 || o.height <= 0) {
+                    std::fprintf(stderr, "raycast-bench: --camera: expected WxH, got '%s'\n", v.c_str());
+                    return std::nullopt;
+                }
+            } else if (a == "--repeats") {
+                o.repeats = std::max(1, std::atoi(value(i).c_str()));
+            } else if (a == "--budget") {
+                o.budgetSeconds = std::max(0.1, std::atof(value(i).c_str()));
+            } else if (a == "--embree-quality") {
+                const std::string v = value(i);
+                if (v != "medium" && v != "high") {
+                    std::fprintf(stderr, "raycast-bench: --embree-quality: medium or high, got '%s'\n", v.c_str());
+                    return std::nullopt;
+                }
+                o.embreeQuality = v == "high" ? EmbreeQuality::High : EmbreeQuality::Medium;
+            } else if (a == "--no-bullet-optimize") {
+                o.bulletOptimise = false;
+            } else if (a == "--bullet-gjk") {
+                o.bulletGjk = true;
+            } else if (a == "--skip") {
+                std::stringstream list(value(i));
+                for (std::string item; std::getline(list, item, ',');) {
+                    bool* flag = item == "exhaustive" ? &o.skipExhaustive : item == "batch" ? &o.skipBatch
+                               : item == "bullet" ? &o.skipBullet : item == "embree" ? &o.skipEmbree : nullptr;
+                    if (!flag) {
+                        std::fprintf(stderr, "raycast-bench: --skip: unknown engine '%s'\n", item.c_str());
+                        return std::nullopt;
+                    }
+                    *flag = true;
+                }
+            } else if (a == "--mismatches") {
+                o.showMismatches = std::max(0, std::atoi(value(i).c_str()));
+            } else if (a == "--seed") {
+                o.seed = std::strtoull(value(i).c_str(), nullptr, 0);
+            } else {
+                std::fprintf(stderr, "raycast-bench: unknown option '%s' (try --help)\n", a.c_str());
+                return std::nullopt;
+            }
+        }
+        if (o.quick) {
+            o.sizes = {1000};
+            o.incoherentRays = 2000;
+            o.width = 160;
+            o.height = 90;
+            o.repeats = 1;
+        }
+        if (o.incoherentRays == 0) {
+            std::fprintf(stderr, "raycast-bench: --rays must be positive\n");
+            return std::nullopt;
+        }
+        return o;
+    }

@@ -1,0 +1,32 @@
+#pragma once
+// raycast-bench's command line: what to run and how (see --help).
+#include "Engines.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace RaycastBench {
+    struct Options {
+        std::vector<std::size_t> sizes{1000, 10000, 100000, 1000000};
+        std::size_t incoherentRays = 200000;
+        int width = 1280;
+        int height = 720;
+        int repeats = 3;
+        double budgetSeconds = 30.0;  // most one timed pass of one engine may take before it is cut
+        EmbreeQuality embreeQuality = EmbreeQuality::Medium;
+        bool bulletOptimise = true;
+        bool bulletGjk = false;
+        bool quick = false;
+        int showMismatches = 0;  // print this many disagreeing rays per pair and ray set
+        bool skipExhaustive = false, skipBatch = false, skipBullet = false, skipEmbree = false;
+        std::uint64_t seed = 0x5EED0005ull;
+        std::string commandLine;
+    };
+
+    // Parses argv; prints --help or the error (naming the option and the value) and returns
+    // nothing when the run should not go on.
+    std::optional<Options> ParseOptions(int argc, char** argv);
+}
