@@ -43,6 +43,7 @@ const std::vector<TutorialGame::MaskChoice>& TutorialGame::MaskChoices() {
 
 TutorialGame::TutorialGame(unsigned worldSeed, const std::filesystem::path& assetDir) : seed(worldSeed) {
     std::string error;
+    torusPath = std::filesystem::absolute(assetDir / "Meshes" / "torus.obj").lexically_normal().string();
     if (!LoadOBJ((assetDir / "Meshes" / "torus.obj").string(), torusMesh, error)) {
         missingAssets = error;
     }
@@ -50,9 +51,24 @@ TutorialGame::TutorialGame(unsigned worldSeed, const std::filesystem::path& asse
     InitWorld();
 }
 
+TutorialGame::TutorialGame(std::shared_ptr<const SceneDescription> worldScene) : seed(0), scene(std::move(worldScene)) {
+    InitCamera();
+    InitWorld();
+}
+
+Vector4 TutorialGame::BaseColour(const GameObject& o) const {
+    const auto it = baseColours.find(&o);
+    return it != baseColours.end() ? it->second : o.GetColour();
+}
+
 const TutorialGame::MaskChoice& TutorialGame::GetMouseMask() const { return MaskChoices()[maskIndex]; }
 
 void TutorialGame::InitCamera() {
+    lockedObject = nullptr;
+    if (scene) {
+        PlaceSceneCamera(scene->camera, world.GetMainCamera());
+        return;
+    }
     world.GetMainCamera()
         .SetNearPlane(0.1f)
         .SetFarPlane(500.0f)
@@ -68,6 +84,13 @@ void TutorialGame::InitWorld() {
     selectionObject = nullptr;
     seenObject = nullptr;
     lockedObject = nullptr;
+    if (scene) {
+        AddSceneToWorld(*scene, world);
+        for (const auto& o : world.GetObjects()) {
+            baseColours[o.get()] = o->GetColour();
+        }
+        return;
+    }
     InitMixedGridWorld(10, 10, 3.5f, 3.5f);
 }
 
@@ -173,7 +196,7 @@ GameObject* TutorialGame::AddCapsuleToWorld(const std::string& name, const Vecto
 GameObject* TutorialGame::AddMeshToWorld(const std::string& name, const Vector3& position,
                                          const Quaternion& orientation) {
     auto mesh = std::make_unique<GameObject>(name);
-    mesh->SetBoundingVolume(std::make_unique<MeshVolume>(torusMesh));
+    mesh->SetBoundingVolume(std::make_unique<MeshVolume>(torusMesh, false, torusPath));
     mesh->GetTransform().SetPosition(position).SetOrientation(orientation);
     mesh->SetLayer(GameLayer::Meshes);
     return AddObject(std::move(mesh), MeshColour);

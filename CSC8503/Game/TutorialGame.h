@@ -10,6 +10,7 @@
 #include "GameWorld.h"
 #include "InputState.h"
 #include "RayEvent.h"
+#include "SceneFile.h"
 #include "TriangleMesh.h"
 
 #include <filesystem>
@@ -45,6 +46,9 @@ namespace NCL::CSC8503 {
         // fails the world is built without it and MissingAssets() says why. NCL_ASSET_DIR is
         // defined by the build (ncl_assets in CSC8503/CMakeLists.txt).
         explicit TutorialGame(unsigned seed = 1234, const std::filesystem::path& assetDir = NCL_ASSET_DIR);
+        // The world and camera of a scene file (SceneFile.h) instead: F1 and F2 restore them.
+        // The demo's default world is Assets/Scenes/default.json, the seeded world of seed 1234.
+        explicit TutorialGame(std::shared_ptr<const SceneDescription> scene);
 
         // One frame: camera (when not in select mode), keys (Q toggles select mode), selection,
         // lock (L), sight ray, locked camera, on-screen text. `screenSize` is the window in
@@ -62,15 +66,19 @@ namespace NCL::CSC8503 {
         // Empty when every asset loaded; else the reason (path and error) for what is missing.
         const std::string& MissingAssets() const { return missingAssets; }
         int GetFrame() const { return frame; }
+        // The object's own colour, without the selection or sight highlight (what a dump writes).
+        Maths::Vector4 BaseColour(const GameObject& o) const;
 
         // Rays cast since the last call, oldest first; the list is emptied.
         std::vector<RayEvent> TakeRayEvents();
         // The last ray cast (mouse or sight), if any.
         const RayEvent* GetLastRayEvent() const { return hasLastEvent ? &lastEvent : nullptr; }
 
-        // The tutorial's defaults: position (-60, 40, 60), pitch -15, yaw 315, near 0.1, far 500.
+        // The tutorial's defaults: position (-60, 40, 60), pitch -15, yaw 315, near 0.1, far 500
+        // (or the scene's camera).
         void InitCamera();
-        // Clears and rebuilds the default world from the seed; selection and lock are cleared.
+        // Clears and rebuilds the default world from the seed (or the scene); selection and lock
+        // are cleared.
         void InitWorld();
 
         static const std::vector<MaskChoice>& MaskChoices();
@@ -111,6 +119,8 @@ namespace NCL::CSC8503 {
 
         GameWorld world;
         unsigned seed;
+        std::shared_ptr<const SceneDescription> scene;   // null: the seeded world
+        std::string torusPath;
         std::shared_ptr<const TriangleMesh> torusMesh;
         std::string missingAssets;
         int frame = 0;

@@ -13,6 +13,7 @@ namespace {
     json Vec(const Vector3& v) { return json::array({v.x, v.y, v.z}); }
     json Vec(const Vector2& v) { return json::array({v.x, v.y}); }
     json Quat(const Quaternion& q) { return json::array({q.x, q.y, q.z, q.w}); }
+    json Vec(const Vector4& v) { return json::array({v.x, v.y, v.z, v.w}); }
 
     // A name as a JSON string that dump() can always write: nlohmann::json throws on invalid
     // UTF-8 at dump time, so each bad byte becomes U+FFFD here, once, where the text is made.
@@ -29,27 +30,42 @@ namespace {
     // A volume's size values (CollisionVolume::Describe) as members of a JSON object.
     class JsonVolumeWriter final : public VolumeWriter {
     public:
-        explicit JsonVolumeWriter(json& out) : out(out) {}
+        JsonVolumeWriter(json& out, const std::filesystem::path& relativeTo) : out(out), relativeTo(relativeTo) {}
         void Number(const char* key, float value) override { out[key] = value; }
         void Vector(const char* key, const Vector3& value) override { out[key] = Vec(value); }
+        void Flag(const char* key, bool value) override { out[key] = value; }
+        void File(const char* key, const std::string& path) override {
+            // Relative to the dump's folder when both are absolute paths on one root (a scene
+            // file resolves it from its own folder); otherwise as given.
+            const std::filesystem::path p(path);
+            std::filesystem::path written = p;
+            if (!relativeTo.empty() && p.is_absolute()) {
+                const std::filesystem::path relative = p.lexically_relative(relativeTo);
+                written = relative.empty() ? p : relative;
+            }
+            out[key] = Name(written.generic_string());
+        }
 
     private:
         json& out;
+        std::filesystem::path relativeTo;
     };
 
-    json VolumeToJson(const CollisionVolume* v) {
+    json VolumeToJson(const CollisionVolume* v, const std::filesystem::path& relativeTo) {
         if (!v) {
             return nullptr;
         }
         json j = {{"type", VolumeTypeName(v->type)}};
-        JsonVolumeWriter writer(j);
+        JsonVolumeWriter writer(j, relativeTo);
         v->Describe(writer);
         return j;
     }
 }
 
-json NCL::CSC8503::SceneToJson(const GameWorld& world, const Vector2& viewport) {
+json NCL::CSC8503::SceneToJson(const GameWorld& world, const Vector2& viewport, const SceneJsonOptions& options) {
     const Camera& c = world.GetMainCamera();
+    const std::filesystem::path relativeTo =
+        options.relativeTo.empty() ? options.relativeTo : std::filesystem::absolute(options.relativeTo).lexically_normal();
     json objects = json::array();
     for (const auto& o : world.GetObjects()) {
         const Transform& t = o->GetTransform();
@@ -57,10 +73,11 @@ json NCL::CSC8503::SceneToJson(const GameWorld& world, const Vector2& viewport) 
                            {"id", o->GetWorldID()},
                            {"layer", o->GetLayer()},
                            {"active", o->IsActive()},
-                           {"volume", VolumeToJson(o->GetBoundingVolume())},
+                           {"volume", VolumeToJson(o->GetBoundingVolume(), relativeTo)},
                            {"position", Vec(t.GetPosition())},
                            {"orientation", Quat(t.GetOrientation())},
-                           {"scale", Vec(t.GetScale())}});
+                           {"scale", Vec(t.GetScale())},
+                           {"colour", Vec(options.colour ? options.colour(*o) : o->GetColour())}});
     }
     return {{"camera",
              {{"position", Vec(c.GetPosition())},

@@ -10,6 +10,7 @@
 #include "Vector3.h"
 
 #include <memory>
+#include <string>
 
 namespace NCL::CSC8503 {
     class TriangleMesh;
@@ -35,6 +36,10 @@ namespace NCL::CSC8503 {
     public:
         virtual void Number(const char* key, float value) = 0;
         virtual void Vector(const char* key, const Maths::Vector3& value) = 0;
+        // A file the volume was made from (a mesh's OBJ), as the path it was loaded with; the
+        // writer decides how to write it (SceneJson: relative to the scene file).
+        virtual void File(const char* key, const std::string& path) = 0;
+        virtual void Flag(const char* key, bool value) = 0;
 
     protected:
         VolumeWriter() = default;

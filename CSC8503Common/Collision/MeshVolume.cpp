@@ -31,9 +31,14 @@ bool MeshVolume::LocalBounds(VolumeBounds& out) const {
     return true;  // TriangleMesh::Create accepts finite vertices only
 }
 
-void MeshVolume::Describe(VolumeWriter& /*out*/) const {
-    // Nothing yet: a dump names the type only, and does not carry the mesh (a scene file that
-    // reloads meshes needs their OBJ path, which the volume does not keep).
+void MeshVolume::Describe(VolumeWriter& out) const {
+    // The mesh by its file, so that a scene dump reloads; a mesh made in memory names none.
+    if (!source.empty()) {
+        out.File("obj", source);
+    }
+    if (cullBackFaces) {
+        out.Flag("cullBackFaces", true);
+    }
 }
 
 VolumeDrawing MeshVolume::Drawing() const {

@@ -3,6 +3,7 @@
 #include "TriangleMesh.h"
 
 #include <memory>
+#include <string>
 
 namespace NCL::CSC8503 {
     // A triangle mesh placed at the pose's position and orientation (the transform's scale is
@@ -12,20 +13,26 @@ namespace NCL::CSC8503 {
     // the base class's rotated local vertex box.
     class MeshVolume : public CollisionVolume {
     public:
-        explicit MeshVolume(std::shared_ptr<const TriangleMesh> mesh, bool cullBackFaces = false)
-            : CollisionVolume(VolumeType::Mesh), mesh(std::move(mesh)), cullBackFaces(cullBackFaces) {}
+        // `source`: the OBJ file the mesh was read from, for the scene dump (empty: unknown, and
+        // the dump names no file).
+        explicit MeshVolume(std::shared_ptr<const TriangleMesh> mesh, bool cullBackFaces = false,
+                            std::string source = {})
+            : CollisionVolume(VolumeType::Mesh), mesh(std::move(mesh)), cullBackFaces(cullBackFaces),
+              source(std::move(source)) {}
 
         const TriangleMesh& GetMesh() const { return *mesh; }
         const std::shared_ptr<const TriangleMesh>& GetSharedMesh() const { return mesh; }
         bool CullsBackFaces() const { return cullBackFaces; }
+        const std::string& GetSource() const { return source; }
 
         bool Raycast(const Ray& r, const Pose& pose, RayCollision& collision, bool hitFromInside = false) const override;
         bool LocalBounds(VolumeBounds& out) const override;  // the vertex box
-        void Describe(VolumeWriter& out) const override;     // nothing (see the .cpp)
+        void Describe(VolumeWriter& out) const override;     // obj (the source), cullBackFaces
         VolumeDrawing Drawing() const override;              // the mesh itself
 
     protected:
         std::shared_ptr<const TriangleMesh> mesh;  // never null
         bool cullBackFaces;
+        std::string source;
     };
 }
