@@ -21,6 +21,9 @@ std::string_view NCL::CSC8503::ScriptCommandName(ScriptCommandType type) {
         case ScriptCommandType::ExpectSelected: return "expect selected";
         case ScriptCommandType::ExpectHit:      return "expect hit";
         case ScriptCommandType::ExpectDistance: return "expect distance";
+        case ScriptCommandType::ExpectSees:     return "expect sees";
+        case ScriptCommandType::ExpectImage:    return "expect image";
+        case ScriptCommandType::ExpectPick:     return "expect pick";
     }
     return "?";
 }
@@ -32,6 +35,9 @@ bool NCL::CSC8503::IsObserver(ScriptCommandType type) {
         case ScriptCommandType::ExpectSelected:
         case ScriptCommandType::ExpectHit:
         case ScriptCommandType::ExpectDistance:
+        case ScriptCommandType::ExpectSees:
+        case ScriptCommandType::ExpectImage:
+        case ScriptCommandType::ExpectPick:
             return true;
         default:
             return false;

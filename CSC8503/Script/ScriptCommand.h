@@ -28,7 +28,10 @@ namespace NCL::CSC8503 {
         Pickmap,         // pickmap NAME.png
         ExpectSelected,  // expect selected NAME|none
         ExpectHit,       // expect hit NAME|none
-        ExpectDistance   // expect distance D TOLERANCE
+        ExpectDistance,  // expect distance D TOLERANCE
+        ExpectSees,      // expect sees NAME|none        (what the last sight ray marked)
+        ExpectImage,     // expect image GOLDEN.png [TOLERANCE]
+        ExpectPick       // expect pick X Y NAME|none
     };
 
     // The command's keyword as a script spells it: "click", "expect selected", ...
@@ -76,9 +79,16 @@ namespace NCL::CSC8503 {
         int wheel = 0;                // Wheel: notches, nonzero, |N| <= MaxWheel
         std::string name;             // Screenshot, Pickmap: relative path ending .png (validated:
                                       //   no absolute path, no '.', '..' or empty components, no
-                                      //   backslash). ExpectSelected, ExpectHit: object name as
-                                      //   written; empty means "none" (nothing selected / a miss).
+                                      //   backslash). ExpectSelected, ExpectHit, ExpectSees,
+                                      //   ExpectPick: object name as written; empty means "none"
+                                      //   (nothing selected / a miss / background).
+                                      //   ExpectImage: the golden's path as written, ending .png,
+                                      //   relative to the script's folder.
         float distance = 0.0f;        // ExpectDistance: expected hit distance, >= 0
         float tolerance = 0.0f;       // ExpectDistance: allowed |actual - distance|, >= 0
+                                      // ExpectImage (when hasTolerance): the fraction of pixels,
+                                      //   0..1, that may differ by more than 2 in a channel
+        bool hasTolerance = false;    // ExpectImage: a TOLERANCE was given (else the driver's)
+                                      // ExpectPick: `point` is the pixel (integers, inside the window)
     };
 }

@@ -34,9 +34,10 @@ namespace {
     };
     static_assert(std::size(commandNames) == std::size(commandTypes));
 
-    constexpr std::string_view expectNames[] = {"selected", "hit", "distance"};
+    constexpr std::string_view expectNames[] = {"selected", "hit", "distance", "sees", "image", "pick"};
     constexpr ScriptCommandType expectTypes[] = {
         ScriptCommandType::ExpectSelected, ScriptCommandType::ExpectHit, ScriptCommandType::ExpectDistance,
+        ScriptCommandType::ExpectSees,     ScriptCommandType::ExpectImage, ScriptCommandType::ExpectPick,
     };
 
     std::string DidYouMean(std::string_view word, std::span<const std::string_view> candidates) {
@@ -218,7 +219,7 @@ namespace {
         }
         if (commandNames[index] == "expect") {
             if (args.empty()) {
-                Error(lineNo, head.column, "'expect' needs what to check: selected, hit or distance");
+                Error(lineNo, head.column, "'expect' needs what to check: selected, hit, distance, sees, image or pick");
                 return;
             }
             const ScriptToken& form = args.front();
@@ -322,15 +323,34 @@ namespace {
             case ScriptCommandType::Pickmap:
                 return Count(head, a, 1, "pickmap", "NAME.png") && OutputName(a[0], "pickmap", c.name);
             case ScriptCommandType::ExpectSelected:
-            case ScriptCommandType::ExpectHit: {
-                const bool selected = c.type == ScriptCommandType::ExpectSelected;
-                if (!Count(head, a, 1, selected ? "expect selected" : "expect hit", "NAME or none")) {
+            case ScriptCommandType::ExpectHit:
+            case ScriptCommandType::ExpectSees:
+            case ScriptCommandType::ExpectPick: {
+                const bool pick = c.type == ScriptCommandType::ExpectPick;
+                if (!Count(head, a, pick ? 3 : 1, ScriptCommandName(c.type), pick ? "X Y NAME or none" : "NAME or none")) {
                     return false;
                 }
-                if (!EqualsIgnoreCase(a[0].text, "none")) {
-                    c.name = std::string(a[0].text);
-                }
+                std::int64_t x = 0, y = 0;   // a pixel of the window
+                if (pick && !(Integer(a[0], "pick x", 0, windowWidth - 1, x) && Integer(a[1], "pick y", 0, windowHeight - 1, y))) return false;
+                c.point = Vector2(static_cast<float>(x), static_cast<float>(y));
+                c.name = EqualsIgnoreCase(a.back().text, "none") ? std::string() : std::string(a.back().text);
                 return true;
+            }
+            case ScriptCommandType::ExpectImage: {
+                if (a.empty() || a.size() > 2) {
+                    return Count(head, a, 1, "expect image", "GOLDEN.png [TOLERANCE]");
+                }
+                c.name = std::string(a[0].text);
+                if (c.name.size() < 5 || c.name.compare(c.name.size() - 4, 4, ".png") != 0) {
+                    Error(lineNo, a[0].column, "golden " + QuoteToken(a[0].text) + " must be a .png file");
+                    return false;
+                }
+                c.hasTolerance = a.size() == 2;
+                if (c.hasTolerance && !Float(a[1], "tolerance", c.tolerance)) return false;
+                if (c.tolerance < 0.0f || c.tolerance > 1.0f) {
+                    Error(lineNo, a[1].column, "tolerance " + QuoteToken(a[1].text) + " must be a fraction from 0 to 1");
+                }
+                return c.tolerance >= 0.0f && c.tolerance <= 1.0f;
             }
             case ScriptCommandType::ExpectDistance:
                 if (!Count(head, a, 2, "expect distance", "D TOLERANCE") || !Float(a[0], "distance", c.distance) ||

@@ -187,6 +187,9 @@ bool ScriptRunner::Step(State& s, ScriptFrame* out) const {
             case ScriptCommandType::ExpectSelected:
             case ScriptCommandType::ExpectHit:
             case ScriptCommandType::ExpectDistance:
+            case ScriptCommandType::ExpectSees:
+            case ScriptCommandType::ExpectImage:
+            case ScriptCommandType::ExpectPick:
                 // Reached only when the latest frame does not show the current state (or no
                 // frame has run): run one that does, and observe it.
                 Emit(s, out, &c);
