@@ -9,14 +9,15 @@ if(NOT TARGET CSC8503Script OR NOT TARGET CSC8503Records OR NOT TARGET NCLFileIO
 endif()
 find_package(nlohmann_json REQUIRED)
 
-# Only what the targets exercise: the script library, the image reader (FileIO), the OBJ loader and
-# the JSON writer (CSC8503Records), none of them GL, the game or the renderer.
+# Only what the targets exercise: the script library, the image reader (FileIO), the OBJ loader,
+# the JSON writer and the scene loader (CSC8503Records), none of them GL, the game or the renderer.
 add_library(ncl_fuzz_targets STATIC
     targets/FuzzFailure.cpp
     targets/ScriptFuzzTarget.cpp
     targets/ImageFuzzTarget.cpp
     targets/JsonFuzzTarget.cpp
-    targets/ObjFuzzTarget.cpp)
+    targets/ObjFuzzTarget.cpp
+    targets/SceneFuzzTarget.cpp)
 target_include_directories(ncl_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/targets)
 target_link_libraries(ncl_fuzz_targets PUBLIC CSC8503Script CSC8503Records NCLFileIO CSC8503Common
     PRIVATE ncl_warnings)
@@ -33,7 +34,7 @@ if(NCL_BUILD_FUZZERS)
     if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
         message(FATAL_ERROR "NCL_BUILD_FUZZERS needs clang (libFuzzer): use the \"fuzz\" preset")
     endif()
-    foreach(target Script Image Json Obj)
+    foreach(target Script Image Json Obj Scene)
         string(TOLOWER ${target} name)
         add_executable(fuzz-${name} targets/FuzzerMain.cpp)
         target_compile_definitions(fuzz-${name} PRIVATE NCL_FUZZ_TARGET=${target}Target)

@@ -26,14 +26,14 @@ namespace FuzzReplayTests {
 
     struct Folder {
         const char* folder;   // corpus or regressions
-        const char* target;   // script, image, json, obj
+        const char* target;   // script, image, json, obj, scene
         int files;            // how many inputs it holds: a file added or removed updates this
     };
     // Every folder the fuzzers and the replay use. regressions/ has only image crashes so far;
     // adding regressions/<target>/ means a row here.
     constexpr Folder kFolders[] = {
         {"corpus", "script", 5},      {"corpus", "image", 8}, {"corpus", "json", 5},
-        {"corpus", "obj", 6},         {"regressions", "image", 2},
+        {"corpus", "obj", 6},         {"corpus", "scene", 7},  {"regressions", "image", 2},
     };
 
     Target TargetNamed(const std::string& name) {
@@ -41,6 +41,7 @@ namespace FuzzReplayTests {
         if (name == "image") return NCL::Fuzz::ImageTarget;
         if (name == "json") return NCL::Fuzz::JsonTarget;
         if (name == "obj") return NCL::Fuzz::ObjTarget;
+        if (name == "scene") return NCL::Fuzz::SceneTarget;
         return nullptr;
     }
 

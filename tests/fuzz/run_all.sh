@@ -14,7 +14,7 @@ build=${FUZZ_BUILD:-build/fuzz}
 status=0
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=1:halt_on_error=1"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:+$UBSAN_OPTIONS:}print_stacktrace=1:halt_on_error=1"
-for target in script image json obj; do
+for target in script image json obj scene; do
     bin="$build/tests/fuzz/fuzz-$target"
     [ -x "$bin" ] || { echo "missing $bin: cmake --preset fuzz && cmake --build --preset fuzz" >&2; exit 2; }
     work="$build/corpus/$target"

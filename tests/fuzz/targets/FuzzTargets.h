@@ -28,6 +28,10 @@ namespace NCL::Fuzz {
     // The OBJ mesh loader: LoadOBJFromText on the bytes; a failure must name the file and leave
     // no mesh, a success must give a mesh whose indices are all in range and that a ray can test.
     int ObjTarget(const std::uint8_t* data, std::size_t size);
+    // The scene file loader (--scene): ParseScene on the bytes; a failure must name the file and
+    // return no objects, a success must hold every rule (unique names, layers, finite values, unit
+    // orientations, sizes in range), build a world, and dump to JSON that loads back.
+    int SceneTarget(const std::uint8_t* data, std::size_t size);
 
     constexpr long long MaxRunFrames = 200000;
 }
