@@ -29,7 +29,8 @@ namespace GoldenCompareTests {
     TEST(GoldenCompare, DriverPicksTheTolerance) {
         EXPECT_EQ(GoldenCompare::ToleranceFor("llvmpipe (LLVM 15.0.6, 256 bits)").channelTolerance, 2);
         EXPECT_EQ(GoldenCompare::ToleranceFor("NVIDIA H200/PCIe/SSE2").channelTolerance, 32);
-        EXPECT_GT(GoldenCompare::OtherDriver.maxDifferingFraction, GoldenCompare::SameDriver.maxDifferingFraction);
+        EXPECT_EQ(GoldenCompare::ToleranceFor("softpipe").window, 6);
+        EXPECT_EQ(GoldenCompare::ToleranceFor("llvmpipe (LLVM 15.0.6, 256 bits)").window, 0);
     }
 
     TEST(GoldenCompare, SamePixels_PassOnEveryDriver) {
@@ -40,7 +41,7 @@ namespace GoldenCompareTests {
     }
 
     TEST(GoldenCompare, RepaintedBlock_FailsOnEveryDriver) {
-        // 100 x 60 px of 640 x 360 is 2.6%: beyond both tolerances.
+        // 100 x 60 px of 640 x 360 (2.6%): beyond both tolerances.
         if (GoldenCompare::UpdateRequested()) {
             GTEST_SKIP() << "NCL_UPDATE_GOLDENS=1 rewrites goldens instead of comparing";
         }
@@ -53,9 +54,26 @@ namespace GoldenCompareTests {
                                 "pixels differ");
     }
 
+    TEST(GoldenCompare, CursorSizedBlock_FailsPerRegion) {
+        // 8 x 12 px (96 pixels, 0.04% of 640 x 360, less than the cursor's 132) in magenta: the
+        // old global 2% let it through on other drivers; per region a window inside the block
+        // differs by the block's own colour difference from the grey floor at (40, 300), far
+        // over 62. (llvmpipe's per-pixel 0.05%, 115 pixels, lets it through too: there the hash,
+        // and the region checks of GoldenRegions.h, guard what each golden must show.)
+        if (GoldenCompare::UpdateRequested()) {
+            GTEST_SKIP() << "NCL_UPDATE_GOLDENS=1 rewrites goldens instead of comparing";
+        }
+        Image changed = LoadGolden("default_scene");
+        ASSERT_GT(changed.width, 60);
+        Repaint(changed, 40, 300, 8, 12);
+        EXPECT_NONFATAL_FAILURE(GoldenCompare::ExpectMatchesGolden("softpipe", changed, "default_scene"),
+                                "region differs");
+    }
+
     TEST(GoldenCompare, FewSmallDifferences_PassOnlyWithinTheDriversAllowance) {
         // 200 scattered pixels (0.09% of 640 x 360) off by 10 in green: beyond llvmpipe's 0.05% of
-        // pixels off by more than 2, within a GPU's allowance (differences of 32 or less ignored).
+        // pixels off by more than 2, within another driver's allowance (a 6 x 6 window holds at
+        // most a few of them: its mean moves by about 10 / 36 per pixel).
         if (GoldenCompare::UpdateRequested()) {
             GTEST_SKIP() << "NCL_UPDATE_GOLDENS=1 rewrites goldens instead of comparing";
         }
