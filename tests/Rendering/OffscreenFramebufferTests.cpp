@@ -224,16 +224,31 @@ TEST(FramebufferAcrossBackends, EveryWorkingBackendGivesIdenticalPixels) {
     if (results.size() < 2) {
         GTEST_SKIP() << "fewer than two backends work here; unavailable:" << unavailable;
     }
-    for (size_t i = 1; i < results.size(); ++i) {
-        if (results[i].renderer != results[0].renderer) {
-            std::printf("%s (%s) and %s (%s) are different drivers: not compared\n", results[0].backend.c_str(),
-                        results[0].renderer.c_str(), results[i].backend.c_str(), results[i].renderer.c_str());
-            continue;
+    // Pixels are compared only between backends on the same driver (GL_RENDERER): different drivers
+    // may rasterise differently. When no two backends share a driver nothing is compared, and the
+    // test says so as a skip (CI fails on it unless tests/skip-allowlist.txt lists it).
+    int compared = 0;
+    std::string notCompared;
+    for (size_t i = 0; i < results.size(); ++i) {
+        for (size_t j = i + 1; j < results.size(); ++j) {
+            if (results[i].renderer != results[j].renderer) {
+                notCompared += " " + results[i].backend + " (" + results[i].renderer + ") vs " + results[j].backend +
+                               " (" + results[j].renderer + ");";
+                continue;
+            }
+            ++compared;
+            std::string where;
+            EXPECT_TRUE(OffscreenFramebufferTests::SameImage(results[i].single, results[j].single, where))
+                << results[i].backend << " vs " << results[j].backend << ": " << where;
+            EXPECT_TRUE(OffscreenFramebufferTests::SameImage(results[i].multisampled, results[j].multisampled, where))
+                << results[i].backend << " vs " << results[j].backend << " (4x MSAA): " << where;
         }
-        std::string where;
-        EXPECT_TRUE(OffscreenFramebufferTests::SameImage(results[0].single, results[i].single, where))
-            << results[0].backend << " vs " << results[i].backend << ": " << where;
-        EXPECT_TRUE(OffscreenFramebufferTests::SameImage(results[0].multisampled, results[i].multisampled, where))
-            << results[0].backend << " vs " << results[i].backend << " (4x MSAA): " << where;
     }
+    if (!notCompared.empty()) {
+        std::printf("different drivers, not compared:%s\n", notCompared.c_str());
+    }
+    if (compared == 0) {
+        GTEST_SKIP() << "no two working backends share a driver, nothing compared:" << notCompared;
+    }
+    RecordProperty("compared_pairs", compared);
 }
