@@ -161,7 +161,39 @@ TEST(ScriptParserErrors, UnknownButtonSuggestsTheNearest) {
 
 TEST(ScriptParserErrors, UnknownExpectation) {
     EXPECT_EQ(Error("expect selectd cube"), "demo.txt:1:8: unknown expectation 'selectd' (did you mean 'selected'?)");
-    EXPECT_EQ(Error("expect"), "demo.txt:1:1: 'expect' needs what to check: selected, hit or distance");
+    EXPECT_EQ(Error("expect"), "demo.txt:1:1: 'expect' needs what to check: selected, hit, distance, sees, image or pick");
+    EXPECT_EQ(Error("expect imag a.png"), "demo.txt:1:8: unknown expectation 'imag' (did you mean 'image'?)");
+}
+
+TEST(ScriptParser, PictureAndSightExpectations) {
+    // The default window is 1280x720: pick pixels are 0..1279 and 0..719.
+    const ScriptParseResult r = ParseScript(
+        "expect sees cube-0-1\nexpect sees none\nexpect pick 1279 719 floor\nexpect pick 0 0 none\n"
+        "expect image ../golden/a.png\nexpect image a.png 0.25\n",
+        "demo.txt");
+    ASSERT_TRUE(r.Ok()) << r.ErrorText();
+    ASSERT_EQ(r.script.commands.size(), 6u);
+    EXPECT_EQ(r.script.commands[0].type, ScriptCommandType::ExpectSees);
+    EXPECT_EQ(r.script.commands[0].name, "cube-0-1");
+    EXPECT_EQ(r.script.commands[1].name, "");
+    EXPECT_EQ(r.script.commands[2].type, ScriptCommandType::ExpectPick);
+    EXPECT_EQ(r.script.commands[2].point, Vector2(1279, 719));
+    EXPECT_EQ(r.script.commands[2].name, "floor");
+    EXPECT_EQ(r.script.commands[3].name, "");
+    EXPECT_EQ(r.script.commands[4].type, ScriptCommandType::ExpectImage);
+    EXPECT_EQ(r.script.commands[4].name, "../golden/a.png");
+    EXPECT_FALSE(r.script.commands[4].hasTolerance);
+    EXPECT_TRUE(r.script.commands[5].hasTolerance);
+    EXPECT_EQ(r.script.commands[5].tolerance, 0.25f);
+}
+
+TEST(ScriptParserErrors, PictureExpectations) {
+    EXPECT_EQ(Error("expect pick 1280 0 floor"), "demo.txt:1:13: pick x '1280' is out of range (0 to 1279)");
+    EXPECT_EQ(Error("expect pick 0 0"), "demo.txt:1:1: 'expect pick' takes 3 arguments (X Y NAME or none), got 2");
+    EXPECT_EQ(Error("expect image a.jpg"), "demo.txt:1:14: golden 'a.jpg' must be a .png file");
+    EXPECT_EQ(Error("expect image a.png 1.5"), "demo.txt:1:20: tolerance '1.5' must be a fraction from 0 to 1");
+    EXPECT_EQ(Error("expect image"), "demo.txt:1:1: 'expect image' takes 1 argument (GOLDEN.png [TOLERANCE]), got 0");
+    EXPECT_EQ(Error("expect sees"), "demo.txt:1:1: 'expect sees' takes 1 argument (NAME or none), got 0");
 }
 
 // --- errors: argument counts ---
