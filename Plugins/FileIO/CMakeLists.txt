@@ -18,6 +18,7 @@ add_library(NCLFileIO STATIC
     AtomicFile.cpp
     Image.cpp
     ImageReader.cpp
+    ImageCompare.cpp
     PNGWriter.cpp
 )
 target_include_directories(NCLFileIO PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
