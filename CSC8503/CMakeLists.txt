@@ -38,8 +38,10 @@ if(TARGET GameTechRenderer AND TARGET CSC8503Script)
     add_library(CSC8503Demo STATIC
         Demo/DemoOptions.cpp
         Demo/DemoRun.cpp
+        Demo/DemoScene.cpp
         Demo/EventLog.cpp
         Demo/Expectations.cpp
+        Demo/PictureChecks.cpp
     )
     target_include_directories(CSC8503Demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Demo)
     target_link_libraries(CSC8503Demo PUBLIC CSC8503Game CSC8503Records CSC8503Script GameTechRenderer OpenGLRendering

@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <regex>
 
 using namespace NCL::CSC8503;
@@ -21,6 +23,8 @@ int NCL::CSC8503::ParseDemoOptions(int argc, char** argv, DemoOptions& out) {
         ->capture_default_str();
     app.add_option("--size", size, "Window size WxH in pixels (a script's window line wins), default 1280x720");
     app.add_option("--dump-scene", out.dumpScene, "Write the world (camera and objects) as JSON to FILE after the run");
+    app.add_option("--scene", out.scene, "World to load (JSON, the --dump-scene format; default: Assets/Scenes/default.json)");
+    app.add_flag("--update-goldens", out.updateGoldens, "expect image writes the frame as its golden instead of comparing (refused under CI=true)");
     app.add_option("--assets", out.assets, "Asset folder (Shaders/, Textures/, Scripts/)");
     app.add_option("--msaa", out.msaa, "Multisample count for screenshots: 1 (off) or 4")
         ->check(CLI::IsMember({1, 4}))
@@ -30,6 +34,10 @@ int NCL::CSC8503::ParseDemoOptions(int argc, char** argv, DemoOptions& out) {
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
         return code == 0 ? ExitSuccess : ExitBadUsage;
+    }
+    if (out.updateGoldens && std::getenv("CI") && std::string(std::getenv("CI")) == "true") {
+        std::fprintf(stderr, "--update-goldens is refused under CI=true: CI compares goldens and never rewrites them\n");
+        return ExitBadUsage;
     }
     if (!size.empty()) {
         static const std::regex sizePattern("([0-9]{1,5})x([0-9]{1,5})");

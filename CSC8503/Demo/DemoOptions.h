@@ -22,6 +22,8 @@ namespace NCL::CSC8503 {
         int height = 720;
         bool sizeGiven = false;
         std::string dumpScene;    // empty: no dump
+        std::string scene;        // --scene FILE.json; empty: <assets>/Scenes/default.json
+        bool updateGoldens = false;   // --update-goldens: `expect image` writes its golden
         std::string assets;       // empty: the compiled-in asset folder
         int msaa = 4;
     };

@@ -8,6 +8,8 @@
 #include "HeadlessContext.h"
 #include "AtomicFile.h"
 #include "PNGWriter.h"
+#include "DemoScene.h"
+#include "PictureChecks.h"
 #include "SceneJson.h"
 #include <nlohmann/json.hpp>
 #include "ScriptRunner.h"
@@ -68,6 +70,7 @@ namespace {
         std::unique_ptr<HeadlessContext> context;
         std::unique_ptr<GameTechRenderer> renderer;
         EventLog log;
+        std::shared_ptr<const SceneDescription> scene;
         std::unique_ptr<TutorialGame> game;
         std::unique_ptr<GameLoop> loop;
         RunTotals totals;
@@ -94,6 +97,9 @@ namespace {
         width = parsed.script.windowWidth;
         height = parsed.script.windowHeight;
         runner = std::make_unique<ScriptRunner>(std::move(parsed.script));
+        if (const int code = LoadDemoScene(options, assets, scene); code >= 0) {
+            return code;   // before any output: a bad scene writes nothing
+        }
 
         std::error_code ec;
         outDir = options.outDir;
@@ -119,7 +125,7 @@ namespace {
         if (Status s = GameTechRenderer::Create(*context, renderOptions, renderer); !s) {
             return Fail(ExitBadEnvironment, s.Message());
         }
-        game = std::make_unique<TutorialGame>(1234, assets);
+        game = std::make_unique<TutorialGame>(scene);
         if (!game->MissingAssets().empty()) {
             return Fail(ExitBadEnvironment, game->MissingAssets());
         }
@@ -202,6 +208,45 @@ namespace {
                 ++(pick ? totals.pickmaps : totals.screenshots);
                 return -1;
             }
+            case ScriptCommandType::ExpectImage:
+            case ScriptCommandType::ExpectPick: {
+                const bool pick = c.type == ScriptCommandType::ExpectPick;
+                Status s;
+                if (pick) {
+                    s = renderer->RenderPickMap(game->GetWorld(), image);
+                } else {
+                    RenderFrameOptions frameOptions;
+                    frameOptions.cursor = input.mouse.GetAbsolutePosition();
+                    s = drawn ? Status::Ok() : renderer->Render(game->GetWorld(), frameOptions);
+                    drawn = drawn || s.IsOk();
+                    s = s ? renderer->ReadPixels(image) : s;
+                }
+                if (!s) {
+                    return Fail(ExitBadEnvironment, Place(script, c) + ": " + s.Message());
+                }
+                const PictureCheck r = pick ? CheckPickExpectation(c, image, game->GetWorld())
+                                            : CheckImageExpectation(c, script.fileName, image,
+                                                                    context->Info().renderer, options.updateGoldens);
+                if (!r.error.empty()) {
+                    return Fail(ExitIOFailure, Place(script, c) + ": " + r.error);
+                }
+                for (const auto& [name, picture] : r.pictures) {
+                    if (Status w = WritePNG(outDir / name, picture); !w) {
+                        return Fail(ExitIOFailure, Place(script, c) + ": " + w.Message());
+                    }
+                }
+                ++(r.passed ? totals.expectPassed : totals.expectFailed);
+                if (!r.passed) {
+                    std::fprintf(stderr, "%s: expectation failed: %s\n", Place(script, c).c_str(), r.why.c_str());
+                    for (const auto& picture : r.pictures) {
+                        std::fprintf(stderr, "  wrote %s\n", (outDir / picture.first).string().c_str());
+                    }
+                } else if (options.updateGoldens && !pick) {
+                    std::printf("%s\n", r.why.c_str());
+                }
+                return -1;
+            }
+            case ScriptCommandType::ExpectSees:
             case ScriptCommandType::ExpectSelected:
             case ScriptCommandType::ExpectHit:
             case ScriptCommandType::ExpectDistance: {
@@ -225,7 +270,7 @@ namespace {
         }
         if (!options.dumpScene.empty()) {
             const Vector2 viewport(static_cast<float>(width), static_cast<float>(height));
-            const std::string text = SceneToJson(game->GetWorld(), viewport).dump(2) + "\n";
+            const std::string text = DemoSceneDump(*game, viewport, options.dumpScene);
             if (Status s = WriteFileAtomically(options.dumpScene, text.data(), text.size()); !s) {
                 return Fail(ExitIOFailure, s.Message());
             }

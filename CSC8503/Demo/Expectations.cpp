@@ -38,6 +38,12 @@ bool NCL::CSC8503::CheckExpectation(const ScriptCommand& expect, const TutorialG
             why = text;
             return std::fabs(last->collision.rayDistance - expect.distance) <= expect.tolerance;
         }
+        case ScriptCommandType::ExpectSees: {
+            const GameObject* seen = game.GetSeenObject();
+            const std::string actual = seen ? seen->GetName() : "";
+            why = "the selection sees " + Quoted(actual) + ", expected " + Quoted(expect.name);
+            return actual == expect.name;
+        }
         default:
             why = "not an expectation";
             return false;

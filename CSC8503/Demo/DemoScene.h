@@ -1,0 +1,23 @@
+#pragma once
+// Which world a demo run plays in (--scene FILE, else the asset folder's Scenes/default.json),
+// and the world as --dump-scene writes it, in the format a scene file reads back.
+#include "DemoOptions.h"
+#include "SceneFile.h"
+#include "TutorialGame.h"
+#include "Vector2.h"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace NCL::CSC8503 {
+    // The scene of the run: `--scene` when given, else <assets>/Scenes/default.json (the seeded
+    // world of seed 1234 as a file). Returns -1 with `scene` set, else prints why and returns the
+    // exit code: 2 for a bad --scene file (a bad input), 3 for a bad default file (broken assets).
+    int LoadDemoScene(const DemoOptions& options, const std::filesystem::path& assets,
+                      std::shared_ptr<const SceneDescription>& scene);
+
+    // SceneToJson with each object's own colour (not its highlight) and OBJ paths relative to
+    // the folder of `dumpFile`, so the dump reloads with --scene; two-space indented, newline.
+    std::string DemoSceneDump(const TutorialGame& game, const Maths::Vector2& viewport, const std::string& dumpFile);
+}
