@@ -13,7 +13,7 @@ function(ncl_add_test_area name)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(area Maths Collision World Rendering Script Game)
+foreach(area Maths Collision World Rendering Script Game Scenes)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
         add_subdirectory(${area})
     endif()

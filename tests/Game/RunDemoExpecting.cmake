@@ -1,9 +1,10 @@
 # Runs the demo executable and checks its exact exit code (CTest alone only knows zero/non-zero):
 #   cmake -DDEMO=<exe> "-DARGS=<arg>|<arg>|..." -DEXPECT_CODE=<n>
 #         [-DEXPECT_STDERR=<regex>] [-DEXPECT_RAYS=<n> -DOUT=<dir>] [-DEXPECT_NO_DIR=<dir>]
-#         [-DSKIP_CODE=<n>] -P RunDemoExpecting.cmake
+#         [-DEXPECT_FILES=<file>|<file>|...] [-DSKIP_CODE=<n>] -P RunDemoExpecting.cmake
 # EXPECT_RAYS counts the lines of <dir>/events.jsonl. EXPECT_NO_DIR must not exist afterwards
-# (a rejected script writes nothing). When the exit code is SKIP_CODE (3: no GL backend here)
+# (a rejected script writes nothing). EXPECT_FILES must all exist afterwards (each is removed
+# first, so a stale file from an earlier run does not count). When the exit code is SKIP_CODE (3: no GL backend here)
 # the script prints "NCL_TEST_SKIPPED" for the test's SKIP_REGULAR_EXPRESSION, unless
 # NCL_TEST_REQUIRE_GL is set, when it fails instead.
 if(NOT DEFINED DEMO OR NOT DEFINED EXPECT_CODE)
@@ -16,6 +17,10 @@ endif()
 if(DEFINED OUT)
     file(REMOVE_RECURSE "${OUT}")
 endif()
+string(REPLACE "|" ";" expect_files "${EXPECT_FILES}")
+foreach(f ${expect_files})
+    file(REMOVE "${f}")
+endforeach()
 execute_process(COMMAND "${DEMO}" ${args} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}")
 message("${err}")
@@ -40,3 +45,8 @@ endif()
 if(DEFINED EXPECT_NO_DIR AND EXISTS "${EXPECT_NO_DIR}")
     message(FATAL_ERROR "${EXPECT_NO_DIR} was created")
 endif()
+foreach(f ${expect_files})
+    if(NOT EXISTS "${f}")
+        message(FATAL_ERROR "${f} was not written")
+    endif()
+endforeach()
