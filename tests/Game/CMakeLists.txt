@@ -8,6 +8,7 @@ if(TARGET CSC8503Demo)
         TutorialGameTests.cpp
         DemoRunTests.cpp
         DemoGoldenTests.cpp
+        ScriptDistanceTests.cpp
     )
 endif()
 ncl_add_test_area(GameTests
