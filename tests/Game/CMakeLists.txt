@@ -15,6 +15,7 @@ ncl_add_test_area(GameTests
     BackendConsistencyTests.cpp
     GoldenCompareTests.cpp
     GoldenImageTests.cpp
+    GoldenPairTests.cpp
     MeshGenerationTests.cpp
     PickMapTests.cpp
     ShaderErrorTests.cpp
@@ -25,6 +26,17 @@ target_compile_definitions(GameTests PRIVATE
     NCL_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
     NCL_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
     NCL_TEST_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/tests/Scripts")
+
+# The golden suite again on Mesa's softpipe, a second software driver with no MSAA (GL_MAX_SAMPLES
+# 1): the pictures must pass GoldenCompare.h's per-region tolerance for other drivers and every
+# region check of GoldenRegions.h. GoldenDriver checks that softpipe is what drew; a skip fails.
+add_test(NAME GoldenSoftpipe
+         COMMAND GameTests "--gtest_filter=GoldenDriver.*:GoldenImage.*:GoldenCompare.*:GoldenPairs.*:DemoGolden.*")
+set_tests_properties(GoldenSoftpipe PROPERTIES
+    ENVIRONMENT "GALLIUM_DRIVER=softpipe;NCL_EXPECT_GL_DRIVER=softpipe"
+    FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\]|\\] 0 tests from"
+    TIMEOUT 300)
+
 if(NOT TARGET CSC8503Demo)
     return()
 endif()

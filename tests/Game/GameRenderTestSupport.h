@@ -1,6 +1,7 @@
 #pragma once
-// Shared by the Game rendering tests: a context on Mesa's llvmpipe (the driver the goldens were
-// made with), a renderer at 640x360 and the default TutorialGame scene driven to a known state.
+// Shared by the Game rendering tests: a Mesa context (llvmpipe, the goldens' driver; softpipe
+// under GALLIUM_DRIVER=softpipe), a renderer at 640x360 and the default TutorialGame scene driven
+// to a known state.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -26,6 +27,13 @@ namespace GameRenderTestSupport {
         return ctx;
     }
 
+    // The renderer's 4x MSAA where the driver has it, else none (softpipe: GL_MAX_SAMPLES is 1).
+    inline int MsaaSamples(const NCL::Rendering::HeadlessContext& ctx) {
+        GLint maxSamples = 0;
+        ctx.GL().glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+        return maxSamples >= 4 ? 4 : 1;
+    }
+
     inline NCL::Rendering::Status CreateRenderer(NCL::Rendering::HeadlessContext& ctx,
                                                  std::unique_ptr<NCL::CSC8503::GameTechRenderer>& out,
                                                  int width = Width, int height = Height) {
@@ -33,6 +41,7 @@ namespace GameRenderTestSupport {
         options.width = width;
         options.height = height;
         options.floorLayer = NCL::CSC8503::GameLayer::Floor;
+        options.samples = MsaaSamples(ctx);
         return NCL::CSC8503::GameTechRenderer::Create(ctx, options, out);
     }
 
