@@ -1,41 +1,97 @@
 #pragma once
-// Golden-image comparison, for the renderer's fixed scenes, the demo's pictures and the scripts'
-// `expect image` alike (moved here from tests/Game/GoldenCompare.h, which keeps the GoogleTest
-// wrapper). Pass on an exact hash match of the decoded RGBA; otherwise by a tolerance, by
-// default the one of the driver that drew it:
+// Golden-image comparison, as a library (moved here from tests/Game/GoldenCompare.h, which keeps
+// the GoogleTest side: writing the failure pictures and reporting): the renderer's golden tests
+// and the demo's `expect image` use the same comparison.
+// Golden-image comparison, for the renderer's fixed scenes and the demo's pictures alike. Pass on
+// an exact hash match of the decoded RGBA; otherwise by the tolerance of the driver that drew it:
 //  - Mesa llvmpipe (the goldens' driver): at most 0.05% of pixels differ by more than 2 in any
 //    channel;
-//  - any other driver (a GPU): at most 2% of pixels differ by more than 32. Rasterisation rules,
-//    MSAA sample positions and shadow-map filtering differ between drivers along edges and
-//    shadow borders; a wrong colour, object, ray or text line changes far more than 2%.
+//  - any other driver (softpipe, a GPU): per region. Every 6 x 6 pixel window, at every position,
+//    has its mean R, G and B within 62 (of 255) of the golden's. A global count cannot tell a
+//    driver from a missing picture element: the selected object, the debug ray and the cursor
+//    change only 0.105%, 0.25% and 0.057% of the pixels of the plain scene (242, 576 and 132 of
+//    640 x 360), far less than another driver does (softpipe has no MSAA: 5% of the pixels of
+//    demo-sight.png differ by more than 32, 40% of some 32 x 32 tiles, along every edge and
+//    glyph), so the old "2% of pixels by more than 32" passed a picture without them. A window's
+//    mean averages edge noise away and keeps a small solid change. Measured at 640 x 360:
+//    softpipe's worst window against the llvmpipe goldens is 50.3 (demo-side, in the help text;
+//    text 46.7, demo-sight 42.0, cursor 24.4, debug_ray 19.1, default_scene 13.8); the smallest
+//    golden-vs-golden one is 77.4 (cursor vs default_scene; the debug ray 125, the selected cube
+//    205). 62 leaves 1.23x above softpipe and 1.25x below the cursor (GoldenPairTests holds every
+//    pair to 1.2x).
+// What a picture must show is checked apart, by region, on every driver (GoldenRegions.h).
 // NCL_UPDATE_GOLDENS=1 asks for goldens to be rewritten; under CI=true that is refused.
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
 #include "Image.h"
 #include "PNGWriter.h"
 
-#include <cstdint>
-#include <string>
-
 namespace GoldenCompare {
+    // Per pixel (llvmpipe): at most maxDifferingFraction of the pixels differ by more than
+    // channelTolerance. Per region (other drivers): every window x window mean within
+    // regionMeanTolerance; the per-pixel figures then only colour the diff image.
     struct Tolerance {
         double maxDifferingFraction;
         int channelTolerance;
+        int window = 0;  // 0: per pixel
+        double regionMeanTolerance = 0.0;
     };
-    constexpr Tolerance SameDriver{0.0005, 2};   // llvmpipe, as the goldens were made
-    constexpr Tolerance OtherDriver{0.02, 32};
+    constexpr Tolerance SameDriver{0.0005, 2};         // llvmpipe, as the goldens were made
+    constexpr Tolerance OtherDriver{1.0, 32, 6, 62.0};  // see the banner for the measurements
 
-    Tolerance ToleranceFor(const std::string& glRenderer);
+    inline Tolerance ToleranceFor(const std::string& glRenderer) {
+        return glRenderer.find("llvmpipe") != std::string::npos ? SameDriver : OtherDriver;
+    }
 
-    // FNV-1a 64 over width, height (each byte interleaved) and pixels.
-    std::uint64_t Hash(const NCL::Rendering::Image& image);
+    struct WorstRegion {
+        double meanDifference = 0.0;  // the largest |mean| channel difference of any window
+        int x = 0, y = 0;             // its top-left corner
+    };
 
-    bool UpdateAsked();       // NCL_UPDATE_GOLDENS=1
-    bool UnderCI();           // CI=true
-    // NCL_UPDATE_GOLDENS=1 rewrites goldens, except under CI=true (.ci/run): there it is refused,
-    // as a rewrite would make every golden pass.
-    bool UpdateRequested();
+    // Every window x window box of a and b (same size) at every position, through summed-area
+    // tables of R, G and B: the box whose mean differs most in one channel.
+    inline WorstRegion WorstWindow(const NCL::Rendering::Image& a, const NCL::Rendering::Image& b, int window) {
+        const int w = a.width, h = a.height, stride = w + 1;
+        WorstRegion worst;
+        if (w < window || h < window) return worst;
+        std::vector<std::int64_t> sums(static_cast<size_t>(stride) * (h + 1) * 3, 0);  // (a - b) summed
+        auto at = [&](int x, int y, int c) -> std::int64_t& { return sums[(static_cast<size_t>(y) * stride + x) * 3 + c]; };
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                for (int c = 0; c < 3; ++c) {
+                    at(x + 1, y + 1, c) = int(a.Pixel(x, y)[c]) - int(b.Pixel(x, y)[c]) + at(x, y + 1, c) +
+                                          at(x + 1, y, c) - at(x, y, c);
+                }
+            }
+        }
+        const double area = double(window) * window;
+        for (int y = 0; y + window <= h; ++y) {
+            for (int x = 0; x + window <= w; ++x) {
+                for (int c = 0; c < 3; ++c) {
+                    const std::int64_t s =
+                        at(x + window, y + window, c) - at(x, y + window, c) - at(x + window, y, c) + at(x, y, c);
+                    const double mean = std::abs(double(s)) / area;
+                    if (mean > worst.meanDifference) worst = {mean, x, y};
+                }
+            }
+        }
+        return worst;
+    }
 
-    // How a golden is written: committed files, so compressed hard.
-    NCL::Rendering::PNGOptions GoldenPNGOptions();
+    inline std::uint64_t Hash(const NCL::Rendering::Image& image) {  // FNV-1a 64 over size and pixels
+        std::uint64_t h = 1469598103934665603ull;
+        auto mix = [&](std::uint8_t b) { h = (h ^ b) * 1099511628211ull; };
+        for (int shift = 0; shift < 32; shift += 8) {
+            mix(static_cast<std::uint8_t>(image.width >> shift));
+            mix(static_cast<std::uint8_t>(image.height >> shift));
+        }
+        for (std::uint8_t b : image.rgba) mix(b);
+        return h;
+    }
 
     struct Comparison {
         bool passed = false;
@@ -43,11 +99,74 @@ namespace GoldenCompare {
         bool identical = false;      // the hashes matched
         int differing = 0;           // pixels with a channel off by more than channelTolerance
         double fraction = 1.0;       // differing / pixels (1 when the sizes differ)
+        WorstRegion region;          // per-region tolerances only
         NCL::Rendering::Image diff;  // same size only: differing pixels magenta, the rest dim grey
-        // "N pixels differ by more than T (F%, allowed A%)" or "size WxH differs from the golden's WxH";
-        // empty when identical.
-        std::string summary;
+        std::string summary;         // why it failed; empty when identical
     };
-    Comparison Compare(const NCL::Rendering::Image& actual, const NCL::Rendering::Image& expected,
-                       const Tolerance& tolerance);
+
+    inline Comparison Compare(const NCL::Rendering::Image& actual, const NCL::Rendering::Image& expected,
+                              const Tolerance& tolerance) {
+        using NCL::Rendering::Image;
+        Comparison c;
+        c.sameSize = expected.width == actual.width && expected.height == actual.height;
+        if (!c.sameSize) {
+            c.summary = "size " + std::to_string(actual.width) + "x" + std::to_string(actual.height) +
+                        " differs from the golden's " + std::to_string(expected.width) + "x" +
+                        std::to_string(expected.height);
+            return c;
+        }
+        if (Hash(expected) == Hash(actual)) {
+            c.passed = c.identical = true;
+            c.fraction = 0.0;
+            return c;
+        }
+        c.diff = Image(actual.width, actual.height);
+        for (int y = 0; y < actual.height; ++y) {
+            for (int x = 0; x < actual.width; ++x) {
+                const std::uint8_t* a = actual.Pixel(x, y);
+                const std::uint8_t* e = expected.Pixel(x, y);
+                int worst = 0;
+                for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(int(a[k]) - int(e[k])));
+                std::uint8_t* d = c.diff.Pixel(x, y);
+                const std::uint8_t grey = static_cast<std::uint8_t>((a[0] + a[1] + a[2]) / 12);
+                const bool off = worst > tolerance.channelTolerance;
+                d[0] = off ? 255 : grey, d[1] = off ? 0 : grey, d[2] = off ? 255 : grey, d[3] = 255;
+                c.differing += off;
+            }
+        }
+        c.fraction = static_cast<double>(c.differing) / (double(actual.width) * actual.height);
+        const std::string pixels = std::to_string(c.differing) + " pixels differ by more than " +
+                                   std::to_string(tolerance.channelTolerance);
+        if (tolerance.window > 0) {
+            c.region = WorstWindow(actual, expected, tolerance.window);
+            c.passed = c.region.meanDifference <= tolerance.regionMeanTolerance;
+            c.summary = "region differs: the " + std::to_string(tolerance.window) + "x" +
+                        std::to_string(tolerance.window) + " window at (" + std::to_string(c.region.x) + ", " +
+                        std::to_string(c.region.y) + ") differs in mean by " + std::to_string(c.region.meanDifference) +
+                        ", allowed " + std::to_string(tolerance.regionMeanTolerance) + " (" + pixels + ")";
+        } else {
+            c.passed = c.fraction <= tolerance.maxDifferingFraction;
+            c.summary = pixels + " (" + std::to_string(c.fraction * 100.0) + "%, allowed " +
+                        std::to_string(tolerance.maxDifferingFraction * 100.0) + "%)";
+        }
+        if (c.passed) c.summary.clear();
+        return c;
+    }
+
+    inline bool UpdateAsked() {
+        const char* v = std::getenv("NCL_UPDATE_GOLDENS");
+        return v && std::string(v) == "1";
+    }
+
+    inline bool UnderCI() {
+        const char* v = std::getenv("CI");
+        return v && std::string(v) == "true";
+    }
+
+    // NCL_UPDATE_GOLDENS=1 rewrites goldens, except under CI=true (.ci/run): there it is refused,
+    // as a rewrite would make every golden pass; ExpectMatchesGolden then fails and compares.
+    inline bool UpdateRequested() { return UpdateAsked() && !UnderCI(); }
+
+    // How a golden is written: committed files, so compressed hard.
+    NCL::Rendering::PNGOptions GoldenPNGOptions();
 }
