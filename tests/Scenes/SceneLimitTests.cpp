@@ -55,13 +55,17 @@ namespace SceneLimitTests {
         EXPECT_EQ(r.scene.objects.back().name, "o999999");
         EXPECT_EQ(r.scene.objects.back().position.z, 999.0f);
         const auto built = std::chrono::steady_clock::now();
+        const std::clock_t cpuBuilt = std::clock();
         TutorialGame game(std::make_shared<const SceneDescription>(r.scene));
         EXPECT_EQ(game.GetWorld().GetObjects().size(), 1'000'000u);
         const double build = Seconds(built);
-        std::printf("1M objects (%zu MB of JSON): parsed in %.2f s (%.2f s of CPU), world built in %.2f s\n",
-                    text.size() >> 20, parse, parseCpu, build);
-        // "Fast": well under a minute even on this loaded 2-core machine (a few seconds unloaded).
-        EXPECT_LT(parse + build, 60.0);
+        const double buildCpu = static_cast<double>(std::clock() - cpuBuilt) / CLOCKS_PER_SEC;
+        std::printf("1M objects (%zu MB of JSON): parsed in %.2f s (%.2f s of CPU), world built in %.2f s (%.2f s of CPU)\n",
+                    text.size() >> 20, parse, parseCpu, build, buildCpu);
+        // "Fast", in CPU time, which other builds on the machine do not stretch as they stretch the
+        // wall clock: measured 7.4 s to parse and about 2 s to build at a load average of 13 on
+        // 2 cores; 30 s is a regression of 3x or more, not noise.
+        EXPECT_LT(parseCpu + buildCpu, 30.0);
     }
 
     TEST(SceneLimits, TenMillionObjects_Refused) {
