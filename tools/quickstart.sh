@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Set up, build and run, from a fresh Debian 12 machine.
-#   tools/quickstart.sh demo   installs what is missing, builds, runs the demo on its default
-#                              script (Assets/Scripts/demo.txt), writing PNGs and events.jsonl to out/
+#   tools/quickstart.sh demo   installs what is missing, builds the demo and its libraries only
+#                              (not the tests), runs it on its default script
+#                              (Assets/Scripts/demo.txt), writing PNGs and events.jsonl to out/
 #   tools/quickstart.sh test   installs what is missing, builds, runs the whole test suite; a test
 #                              that skips fails the run unless tests/skip-allowlist.txt says why
 # Installs with apt when run as root; otherwise prints the exact apt line and exits 3.
@@ -19,6 +20,7 @@ esac
 packages=(
     build-essential cmake ninja-build pkg-config
     python3   # tools/check_layers.py (CTest: Layering.*), tools/check_skips.py (after each ctest)
+    python3-jsonschema   # tests/Scenes/validate_scenes.py (CTest: Scene.SchemaValidates)
     libgtest-dev libglm-dev
     libstb-dev zlib1g-dev libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
     libcli11-dev nlohmann-json3-dev libtinyobjloader-dev
@@ -44,11 +46,12 @@ preset=default
 [ "${CI:-}" = "true" ] && preset=ci
 
 cmake --preset "$preset"
-cmake --build --preset "$preset"
 
 if [ "$mode" = demo ]; then
+    cmake --build --preset "$preset" --target csc8503-demo   # the demo and its libraries only
     "build/$preset/CSC8503/csc8503-demo" Assets/Scripts/demo.txt --out out
 else
+    cmake --build --preset "$preset"
     # The packages above include Mesa, so GL tests must run: the test presets set
     # NCL_TEST_REQUIRE_GL=egl-surfaceless,osmesa (a missing backend fails, not skips), and any
     # test that still skips or does not run fails the step unless tests/skip-allowlist.txt says why.
