@@ -18,6 +18,7 @@ add_library(NCLFileIO STATIC
     AtomicFile.cpp
     Image.cpp
     ImageReader.cpp
+    OutputFolder.cpp
     ImageCompare.cpp
     PNGWriter.cpp
 )

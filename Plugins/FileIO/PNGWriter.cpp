@@ -156,4 +156,12 @@ namespace NCL::Rendering {
         }
         return WriteFileAtomically(path, png.data(), png.size());
     }
+
+    Status WritePNG(OutputFolder& folder, std::string_view name, const Image& image, const PNGOptions& options) {
+        std::vector<std::uint8_t> png;
+        if (Status encoded = EncodePNG(image, png, options); !encoded) {
+            return Status::Error(folder.Display(name) + ": " + encoded.Message());
+        }
+        return folder.WriteFile(name, png.data(), png.size());
+    }
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "Image.h"
+#include "OutputFolder.h"
 #include "Status.h"
 
 namespace NCL::Rendering {
@@ -35,4 +36,7 @@ namespace NCL::Rendering {
     // EncodePNG, then WriteFileAtomically (see AtomicFile.h): "<path>: <reason>" on failure, and
     // no partial file.
     Status WritePNG(const std::filesystem::path& path, const Image& image, const PNGOptions& options = {});
+    // EncodePNG, then OutputFolder::WriteFile: the same guarantees, relative to the folder's
+    // descriptor and never through a link ("<folder>/<name>: <reason>" on failure).
+    Status WritePNG(OutputFolder& folder, std::string_view name, const Image& image, const PNGOptions& options = {});
 }

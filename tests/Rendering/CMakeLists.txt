@@ -5,6 +5,7 @@ ncl_add_test_area(RenderingTests
     ImageTests.cpp
     OffscreenFramebufferTests.cpp
     OGLShaderTests.cpp
+    OutputFolderTests.cpp
     PNGWriterTests.cpp
 )
 target_link_libraries(RenderingTests PRIVATE OpenGLRendering NCLFileIO)
