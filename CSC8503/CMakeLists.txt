@@ -41,6 +41,7 @@ if(TARGET GameTechRenderer AND TARGET CSC8503Script)
         Demo/DemoScene.cpp
         Demo/EventLog.cpp
         Demo/Expectations.cpp
+        Demo/OutputPlan.cpp
         Demo/PictureChecks.cpp
     )
     target_include_directories(CSC8503Demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Demo)

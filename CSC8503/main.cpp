@@ -1,14 +1,32 @@
 // The demo: runs TutorialGame on a script of input, headless, and writes what it sees.
 //   csc8503-demo [SCRIPT] [--out DIR] [--gl auto|egl-device|egl-surfaceless|osmesa] [--size WxH]
-//                [--dump-scene FILE] [--assets DIR] [--msaa 1|4]
+//                [--dump-scene FILE] [--assets DIR] [--msaa 1|4] [--no-shader-cache]
 // Per screenshot it prints the file written; at the end a summary line. Exit codes: DemoOptions.h.
 #include "DemoOptions.h"
 #include "DemoRun.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 int main(int argc, char** argv) {
+    // A closed stdin, stdout or stderr would hand its number to the first output file opened, and
+    // the run's messages would land in a PNG: hold each with /dev/null, and report a closed stdout.
+    bool stdoutClosed = false;
+    for (int fd = 0; fd <= 2; ++fd) {
+        if (::fcntl(fd, F_GETFD) < 0) {
+            stdoutClosed = stdoutClosed || fd == 1;
+            const int null = ::open("/dev/null", fd == 0 ? O_RDONLY : O_WRONLY);
+            if (null >= 0 && null != fd) {
+                ::dup2(null, fd);
+                ::close(null);
+            }
+        }
+    }
+    NCL::CSC8503::InstallDemoSignalHandlers();
     NCL::CSC8503::DemoOptions options;
     if (const int code = NCL::CSC8503::ParseDemoOptions(argc, argv, options); code >= 0) {
         return code;
     }
+    options.stdoutClosed = stdoutClosed;
     return NCL::CSC8503::RunDemo(options);
 }

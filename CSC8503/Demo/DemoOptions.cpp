@@ -12,10 +12,12 @@ using namespace NCL::CSC8503;
 int NCL::CSC8503::ParseDemoOptions(int argc, char** argv, DemoOptions& out) {
     CLI::App app{"Runs the CSC8503 raycasting demo on a script of input and writes PNGs and an event log."};
     app.footer("Exit codes: 0 success; 1 an expect line failed; 2 bad usage or bad script; "
-               "3 no GL backend or assets missing/broken; 4 an output could not be written.\n"
+               "3 no GL backend or assets missing/broken; 4 an output could not be written (or the output "
+               "folder is in use by another run); 130/143 stopped by SIGINT/SIGTERM after a frame.\n"
                "Environment: NCL_GL replaces --gl auto (the MUJOCO_GL convention).");
     std::string size;
-    app.add_option("script", out.script, "Script of input (default: Assets/Scripts/demo.txt)");
+    std::string msaa = "4";
+    CLI::Option* script = app.add_option("script", out.script, "Script of input (default: Assets/Scripts/demo.txt)");
     app.add_option("--out", out.outDir, "Output folder for PNGs, events.jsonl (created if missing)")
         ->capture_default_str();
     app.add_option("--gl", out.gl, "OpenGL backend")
@@ -26,15 +28,28 @@ int NCL::CSC8503::ParseDemoOptions(int argc, char** argv, DemoOptions& out) {
     app.add_option("--scene", out.scene, "World to load (JSON, the --dump-scene format; default: Assets/Scenes/default.json)");
     app.add_flag("--update-goldens", out.updateGoldens, "expect image writes the frame as its golden instead of comparing (refused under CI=true)");
     app.add_option("--assets", out.assets, "Asset folder (Shaders/, Textures/, Scripts/)");
-    app.add_option("--msaa", out.msaa, "Multisample count for screenshots: 1 (off) or 4")
-        ->check(CLI::IsMember({1, 4}))
-        ->capture_default_str();
+    app.add_option("--msaa", msaa, "Multisample count for screenshots: 1 (off) or 4")->capture_default_str();
+    app.add_flag("--no-shader-cache", out.noShaderCache,
+                 "Tell Mesa not to write its shader cache (under $HOME/.cache by default)");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
         return code == 0 ? ExitSuccess : ExitBadUsage;
     }
+    if (script->count() > 0 && out.script.empty()) {
+        std::fprintf(stderr, "script: the script argument is empty; give a file name, or none for the default script\n");
+        return ExitBadUsage;
+    }
+    if (out.outDir.empty()) {
+        std::fprintf(stderr, "--out: the output folder name is empty\n");
+        return ExitBadUsage;
+    }
+    if (msaa != "1" && msaa != "4") {
+        std::fprintf(stderr, "--msaa: '%s' is not allowed; use 1 (no multisampling) or 4\n", msaa.c_str());
+        return ExitBadUsage;
+    }
+    out.msaa = msaa == "1" ? 1 : 4;
     if (out.updateGoldens && std::getenv("CI") && std::string(std::getenv("CI")) == "true") {
         std::fprintf(stderr, "--update-goldens is refused under CI=true: CI compares goldens and never rewrites them\n");
         return ExitBadUsage;

@@ -1,7 +1,7 @@
 #pragma once
 // The demo's command line:
 //   csc8503-demo [SCRIPT] [--out DIR] [--gl auto|egl-device|egl-surfaceless|osmesa] [--size WxH]
-//                [--dump-scene FILE] [--assets DIR] [--msaa N]
+//                [--dump-scene FILE] [--assets DIR] [--msaa 1|4] [--no-shader-cache]
 #include <string>
 
 namespace NCL::CSC8503 {
@@ -11,7 +11,10 @@ namespace NCL::CSC8503 {
         ExitExpectFailed = 1,    // the script ran but an `expect` line did not hold
         ExitBadUsage = 2,        // bad command line or a bad script (nothing was run)
         ExitBadEnvironment = 3,  // no GL backend works, or the assets (shaders) are missing or broken
-        ExitIOFailure = 4        // an output (folder, PNG, log, scene dump) could not be written
+        ExitIOFailure = 4,       // an output (folder, PNG, log, scene dump, stdout) could not be written,
+                                 // or another run holds the output folder
+        ExitInterrupted = 130,   // stopped by SIGINT after the current frame (128 + 2)
+        ExitTerminated = 143     // stopped by SIGTERM after the current frame (128 + 15)
     };
 
     struct DemoOptions {
@@ -26,6 +29,8 @@ namespace NCL::CSC8503 {
         bool updateGoldens = false;   // --update-goldens: `expect image` writes its golden
         std::string assets;       // empty: the compiled-in asset folder
         int msaa = 4;
+        bool noShaderCache = false;  // sets MESA_SHADER_CACHE_DISABLE=true before the GL context
+        bool stdoutClosed = false;   // set by main when fd 1 was closed at start (reported, exit 4)
     };
 
     // Parses argv. Returns -1 to go on, else the exit code to stop with (0 after --help).

@@ -6,7 +6,8 @@
 #include "GameLoop.h"
 #include "GameTechRenderer.h"
 #include "HeadlessContext.h"
-#include "AtomicFile.h"
+#include "OutputFolder.h"
+#include "OutputPlan.h"
 #include "PNGWriter.h"
 #include "DemoScene.h"
 #include "PictureChecks.h"
@@ -15,7 +16,15 @@
 #include "ScriptRunner.h"
 #include "TutorialGame.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdarg>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -27,6 +36,23 @@ using namespace NCL::Rendering;
 namespace fs = std::filesystem;
 
 namespace {
+    volatile std::sig_atomic_t stopSignal = 0;
+
+    void OnStopSignal(int sig) { stopSignal = sig; }
+
+    // stdout that reports instead of killing: SIGPIPE is ignored, so a closed reader or a full
+    // device shows up here as an errno, remembered once; the run goes on and ends with exit 4.
+    int stdoutError = 0;
+    void Say(const char* format, ...) {
+        va_list args;
+        va_start(args, format);
+        const int n = std::vprintf(format, args);
+        va_end(args);
+        if ((n < 0 || std::fflush(stdout) != 0) && stdoutError == 0) {
+            stdoutError = errno != 0 ? errno : EIO;
+        }
+    }
+
     struct RunTotals {
         std::int64_t frames = 0;
         std::size_t rays = 0;
@@ -35,6 +61,17 @@ namespace {
         int expectPassed = 0;
         int expectFailed = 0;
     };
+
+    // A framebuffer that cannot be made: the size, the likely reasons and what to try.
+    std::string FramebufferAdvice(const std::string& message, int width, int height, int samples) {
+        if (message.find("framebuffer") == std::string::npos) {
+            return message;
+        }
+        return message + "\n" + std::to_string(width) + "x" + std::to_string(height) + " with " + std::to_string(samples) +
+               " samples could not be made: the GL driver may be out of memory, or the size may exceed its "
+               "GL_MAX_RENDERBUFFER_SIZE; try a smaller --size (or window line)" +
+               (samples > 1 ? std::string(" or --msaa 1") : std::string());
+    }
 
     int Fail(int code, const std::string& message) {
         std::fprintf(stderr, "%s\n", message.c_str());
@@ -56,6 +93,11 @@ namespace {
         int Start();
         // Plays the whole script. Returns the exit code.
         int Play();
+        // Stops after the current frame on SIGINT/SIGTERM: closes the log on a whole line, removes
+        // temporaries, says what was written; returns 128 + the signal.
+        int Stop(int sig);
+        // Removes the output folder again when this run created it and fails before the first frame.
+        void Abandon();
 
     private:
         // Applies the frame's window command; returns the frame's camera placement, if any.
@@ -65,7 +107,10 @@ namespace {
 
         const DemoOptions& options;
         fs::path assets;
-        fs::path outDir;
+        std::unique_ptr<OutputFolder> out;
+        std::unique_ptr<OutputFolder> dumpFolder;  // the --dump-scene folder when it is not --out
+        SceneDumpTarget dumpTarget;
+        bool createdOut = false;
         std::unique_ptr<ScriptRunner> runner;
         std::unique_ptr<HeadlessContext> context;
         std::unique_ptr<GameTechRenderer> renderer;
@@ -80,41 +125,77 @@ namespace {
     };
 
     int DemoSession::Start() {
-        assets = options.assets.empty() ? fs::path(NCL_ASSET_DIR) : fs::path(options.assets);
-        if (std::error_code dirError; !fs::is_directory(assets, dirError)) {
-            return Fail(ExitBadEnvironment, assets.string() + ": asset folder not found");
-        }
+        // The script first: a bad or unreadable script fails before assets or outputs are looked
+        // at (an unprivileged run that cannot see the asset folder still gets the script's reason).
+        const fs::path compiledAssets = options.assets.empty() ? fs::path(NCL_ASSET_DIR) : fs::path(options.assets);
         const std::string scriptPath =
-            options.script.empty() ? (assets / "Scripts" / "demo.txt").string() : options.script;
+            options.script.empty() ? (compiledAssets / "Scripts" / "demo.txt").string() : options.script;
 
         ScriptParseOptions parseOptions;
         parseOptions.defaultWindowWidth = options.width;
         parseOptions.defaultWindowHeight = options.height;
         ScriptParseResult parsed = LoadScript(scriptPath, parseOptions);
         if (!parsed.Ok()) {
+            assets = compiledAssets;
+            if (std::error_code dirError; options.script.empty() && !fs::is_directory(assets, dirError)) {
+                return Fail(ExitBadEnvironment, assets.string() + ": asset folder not found");
+            }
             return Fail(ExitBadUsage, parsed.ErrorText());
+        }
+        if (const std::string plan = CheckScriptPlan(parsed.script); !plan.empty()) {
+            std::fprintf(stderr, "%s", plan.c_str());
+            return ExitBadUsage;
+        }
+        if (!options.dumpScene.empty()) {
+            if (const std::string why = ResolveSceneDump(options.dumpScene, options.outDir, parsed.script, dumpTarget);
+                !why.empty()) {
+                return Fail(ExitBadUsage, why);
+            }
+        }
+        assets = compiledAssets;
+        if (std::error_code dirError; !fs::is_directory(assets, dirError)) {
+            return Fail(ExitBadEnvironment, assets.string() + ": asset folder not found");
+        }
+        if (const int code = LoadDemoScene(options, assets, scene); code >= 0) {
+            return code;   // before any output: a bad scene writes nothing
         }
         width = parsed.script.windowWidth;
         height = parsed.script.windowHeight;
         runner = std::make_unique<ScriptRunner>(std::move(parsed.script));
-        if (const int code = LoadDemoScene(options, assets, scene); code >= 0) {
-            return code;   // before any output: a bad scene writes nothing
+        const Script& script = runner->GetScript();
+
+        std::error_code existsError;
+        createdOut = !fs::exists(fs::symlink_status(options.outDir, existsError));
+        if (Status s = OutputFolder::Open(options.outDir, true, out); !s) {
+            return Fail(ExitIOFailure, s.Message());
+        }
+        if (Status s = out->Lock(); !s) {
+            createdOut = false;  // another run's folder
+            return Fail(ExitIOFailure, s.Message());
+        }
+        out->RemoveStaleTemporaries();
+        if (const std::string plan = CheckFolderPlan(script, *out); !plan.empty()) {
+            std::fprintf(stderr, "%s", plan.c_str());
+            return ExitIOFailure;
+        }
+        if (!options.dumpScene.empty() && !dumpTarget.inOutFolder) {
+            if (Status s = OutputFolder::Open(dumpTarget.folder, false, dumpFolder); !s) {
+                return Fail(ExitIOFailure, "--dump-scene: " + s.Message());
+            }
+            if (const std::string why = dumpFolder->CheckName(dumpTarget.name); !why.empty()) {
+                return Fail(ExitBadUsage, "--dump-scene: '" + options.dumpScene + "' " + why);
+            }
         }
 
-        std::error_code ec;
-        outDir = options.outDir;
-        fs::create_directories(outDir, ec);
-        if (ec || !fs::is_directory(outDir)) {
-            return Fail(ExitIOFailure, options.outDir + ": cannot create output folder: " +
-                                           (ec ? ec.message() : std::string("not a directory")));
+        if (options.noShaderCache) {
+            ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);  // read by Mesa when the context is made
         }
-
         HeadlessContextResult created = CreateHeadlessContext(options.gl);
         if (!created.context) {
             return Fail(ExitBadEnvironment, created.status.Message());
         }
         context = std::move(created.context);
-        std::printf("OpenGL: %s\n", context->Info().Describe().c_str());
+        Say("OpenGL: %s\n", context->Info().Describe().c_str());
 
         GameTechRendererOptions renderOptions;
         renderOptions.width = width;
@@ -123,28 +204,66 @@ namespace {
         renderOptions.assetDir = assets;
         renderOptions.floorLayer = GameLayer::Floor;
         if (Status s = GameTechRenderer::Create(*context, renderOptions, renderer); !s) {
-            return Fail(ExitBadEnvironment, s.Message());
+            return Fail(ExitBadEnvironment, FramebufferAdvice(s.Message(), width, height, options.msaa));
         }
         game = std::make_unique<TutorialGame>(scene);
         if (!game->MissingAssets().empty()) {
             return Fail(ExitBadEnvironment, game->MissingAssets());
         }
-        if (Status s = log.Open(outDir / "events.jsonl"); !s) {
+        if (Status s = log.Open(*out, EventLogName); !s) {
             return Fail(ExitIOFailure, s.Message());
         }
+        createdOut = false;  // from here on the folder holds this run's output
         loop = std::make_unique<GameLoop>(*game, Vector2(static_cast<float>(width), static_cast<float>(height)));
         return -1;
+    }
+
+    void DemoSession::Abandon() {
+        if (out && createdOut) {
+            const fs::path path = out->Path();
+            out.reset();  // releases and removes the lock file
+            std::error_code ignored;
+            fs::remove(path, ignored);  // only an empty folder goes
+        }
+    }
+
+    int DemoSession::Stop(int sig) {
+        const Status closed = log.Close();
+        if (out) {
+            out->RemoveStaleTemporaries();
+        }
+        const char* name = sig == SIGINT ? "SIGINT" : "SIGTERM";
+        std::fprintf(stderr,
+                     "stopped by %s after frame %lld: wrote %s (%zu whole lines), %d screenshots, %d pickmaps%s\n", name,
+                     static_cast<long long>(totals.frames), out ? out->Display(EventLogName).c_str() : EventLogName,
+                     log.LinesWritten(), totals.screenshots, totals.pickmaps,
+                     options.dumpScene.empty() ? "" : "; no scene dump");
+        if (!closed) {
+            std::fprintf(stderr, "%s\n", closed.Message().c_str());
+        }
+        Say("frames %lld, rays %zu, screenshots %d, pickmaps %d, stopped by %s\n", static_cast<long long>(totals.frames),
+            totals.rays, totals.screenshots, totals.pickmaps, name);
+        return 128 + sig;
     }
 
     int DemoSession::Play() {
         InputState input;
         ScriptFrame frame;
         while (runner->NextFrame(input, frame)) {
+            if (stopSignal != 0) {
+                return Stop(stopSignal);
+            }
             std::optional<CameraPlacement> camera;
             if (const int code = ApplyBefore(frame, camera); code >= 0) {
                 return code;
             }
-            for (const RayEvent& e : loop->Step(frame.dt, input, camera)) {
+            const std::vector<RayEvent>& events = loop->Step(frame.dt, input, camera);
+            if (!events.empty()) {
+                if (Status s = out->CheckStillThere(); !s) {
+                    return Fail(ExitIOFailure, out->Display(EventLogName) + ": not written: " + s.Message());
+                }
+            }
+            for (const RayEvent& e : events) {
                 ++totals.rays;
                 if (Status s = log.Append(e); !s) {
                     return Fail(ExitIOFailure, s.Message());
@@ -158,6 +277,9 @@ namespace {
             }
             totals.frames = runner->FramesRun();
         }
+        if (stopSignal != 0) {
+            return Stop(stopSignal);
+        }
         return Finish();
     }
 
@@ -167,7 +289,7 @@ namespace {
                 width = c->width;
                 height = c->height;
                 if (Status s = renderer->Resize(width, height); !s) {
-                    return Fail(ExitBadEnvironment, s.Message());
+                    return Fail(ExitBadEnvironment, FramebufferAdvice(s.Message(), width, height, options.msaa));
                 }
                 loop->SetScreenSize(Vector2(static_cast<float>(width), static_cast<float>(height)));
             } else if (c->type == ScriptCommandType::Camera) {
@@ -198,13 +320,10 @@ namespace {
                 if (!s) {
                     return Fail(ExitBadEnvironment, Place(script, c) + ": " + s.Message());
                 }
-                const fs::path file = outDir / c.name;
-                std::error_code ec;
-                fs::create_directories(file.parent_path(), ec);
-                if (Status w = WritePNG(file, image); !w) {
+                if (Status w = WritePNG(*out, c.name, image); !w) {
                     return Fail(ExitIOFailure, Place(script, c) + ": " + w.Message());
                 }
-                std::printf("wrote %s\n", file.string().c_str());
+                Say("wrote %s\n", out->Display(c.name).c_str());
                 ++(pick ? totals.pickmaps : totals.screenshots);
                 return -1;
             }
@@ -231,7 +350,7 @@ namespace {
                     return Fail(ExitIOFailure, Place(script, c) + ": " + r.error);
                 }
                 for (const auto& [name, picture] : r.pictures) {
-                    if (Status w = WritePNG(outDir / name, picture); !w) {
+                    if (Status w = WritePNG(*out, name, picture); !w) {
                         return Fail(ExitIOFailure, Place(script, c) + ": " + w.Message());
                     }
                 }
@@ -239,10 +358,10 @@ namespace {
                 if (!r.passed) {
                     std::fprintf(stderr, "%s: expectation failed: %s\n", Place(script, c).c_str(), r.why.c_str());
                     for (const auto& picture : r.pictures) {
-                        std::fprintf(stderr, "  wrote %s\n", (outDir / picture.first).string().c_str());
+                        std::fprintf(stderr, "  wrote %s\n", out->Display(picture.first).c_str());
                     }
                 } else if (options.updateGoldens && !pick) {
-                    std::printf("%s\n", r.why.c_str());
+                    Say("%s\n", r.why.c_str());
                 }
                 return -1;
             }
@@ -271,12 +390,13 @@ namespace {
         if (!options.dumpScene.empty()) {
             const Vector2 viewport(static_cast<float>(width), static_cast<float>(height));
             const std::string text = DemoSceneDump(*game, viewport, options.dumpScene);
-            if (Status s = WriteFileAtomically(options.dumpScene, text.data(), text.size()); !s) {
-                return Fail(ExitIOFailure, s.Message());
+            OutputFolder& folder = dumpTarget.inOutFolder ? *out : *dumpFolder;
+            if (Status s = folder.WriteFile(dumpTarget.name, text.data(), text.size()); !s) {
+                return Fail(ExitIOFailure, "--dump-scene: " + s.Message());
             }
-            std::printf("wrote %s\n", options.dumpScene.c_str());
+            Say("wrote %s\n", options.dumpScene.c_str());
         }
-        std::printf("frames %lld, rays %zu, screenshots %d, pickmaps %d, expectations %d passed, %d failed\n",
+        Say("frames %lld, rays %zu, screenshots %d, pickmaps %d, expectations %d passed, %d failed\n",
                     static_cast<long long>(totals.frames), totals.rays, totals.screenshots, totals.pickmaps,
                     totals.expectPassed, totals.expectFailed);
         return totals.expectFailed > 0 ? ExitExpectFailed : ExitSuccess;
@@ -284,9 +404,40 @@ namespace {
 }
 
 int NCL::CSC8503::RunDemo(const DemoOptions& options) {
-    DemoSession session(options);
-    if (const int code = session.Start(); code >= 0) {
-        return code;
+    std::fflush(stdout);
+    std::clearerr(stdout);
+    stdoutError = options.stdoutClosed ? EBADF : 0;
+    int code = -1;
+    {
+        DemoSession session(options);
+        code = session.Start();
+        if (code >= 0) {
+            session.Abandon();
+        } else {
+            code = session.Play();
+        }
     }
-    return session.Play();
+    if (stdoutError != 0) {
+        std::fprintf(stderr, "stdout: cannot write: %s%s\n", std::strerror(stdoutError),
+                     options.stdoutClosed ? " (stdout was closed when the run started)"
+                                          : "; the run went on and every output was still written");
+        if (code == ExitSuccess || code == ExitExpectFailed) {
+            code = ExitIOFailure;
+        }
+    }
+    return code;
+}
+
+void NCL::CSC8503::InstallDemoSignalHandlers() {
+    struct sigaction stop {};
+    stop.sa_handler = OnStopSignal;
+    sigemptyset(&stop.sa_mask);
+    stop.sa_flags = SA_RESTART;
+    ::sigaction(SIGINT, &stop, nullptr);
+    ::sigaction(SIGTERM, &stop, nullptr);
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigemptyset(&ignore.sa_mask);
+    ::sigaction(SIGPIPE, &ignore, nullptr);
+    ::sigaction(SIGXFSZ, &ignore, nullptr);
 }

@@ -8,4 +8,9 @@ namespace NCL::CSC8503 {
     // Prints each file written and a summary line to stdout, each failure to stderr naming the
     // place. Returns an ExitCode.
     int RunDemo(const DemoOptions& options);
+
+    // For the executable (not for tests that call RunDemo in-process): SIGPIPE and SIGXFSZ
+    // ignored, so a closed stdout or a file size limit is an error the run reports (exit 4);
+    // SIGINT and SIGTERM stop the run after the current frame (exit 130 / 143).
+    void InstallDemoSignalHandlers();
 }

@@ -26,10 +26,9 @@ EventLog::~EventLog() {
     }
 }
 
-Status EventLog::Open(const std::filesystem::path& p) {
-    path = p;
-    fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0666);
-    return fd < 0 ? SystemError(p, "cannot create") : Status::Ok();
+Status EventLog::Open(NCL::Rendering::OutputFolder& folder, std::string_view name) {
+    path = folder.Display(name);
+    return folder.CreateStream(name, fd);
 }
 
 Status EventLog::Append(const RayEvent& e) {
@@ -37,17 +36,29 @@ Status EventLog::Append(const RayEvent& e) {
         return Status::Error(path.string() + ": not open");
     }
     const std::string line = RayEventToJson(e).dump() + "\n";
-    const ssize_t n = ::write(fd, line.data(), line.size());
-    if (n != static_cast<ssize_t>(line.size())) {
-        if (n >= 0) {
-            // A short write (disk full part-way): cut the partial line off again.
-            if (::ftruncate(fd, ::lseek(fd, 0, SEEK_END) - n) != 0) {
+    std::size_t done = 0;
+    while (done < line.size()) {
+        const ssize_t n = ::write(fd, line.data() + done, line.size() - done);
+        if (n < 0 && errno == EINTR) {
+            continue;
+        }
+        if (n <= 0) {
+            // A write that stopped part-way (disk full, the size limit): the retry above gave the
+            // real errno; cut the partial line off again.
+            const int error = n == 0 ? ENOSPC : errno;
+            if (done > 0 && ::ftruncate(fd, bytes) != 0) {
                 // Nothing more can be done; the error below is reported either way.
             }
-            errno = ENOSPC;
+            if (error == EFBIG) {
+                return Status::Error(path.string() + ": cannot write: file size limit exceeded (RLIMIT_FSIZE): " +
+                                     std::strerror(error));
+            }
+            errno = error;
+            return SystemError(path, "cannot write");
         }
-        return SystemError(path, "cannot write");
+        done += static_cast<std::size_t>(n);
     }
+    bytes += static_cast<off_t>(line.size());
     ++lines;
     return Status::Ok();
 }

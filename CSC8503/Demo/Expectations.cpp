@@ -16,26 +16,29 @@ bool NCL::CSC8503::CheckExpectation(const ScriptCommand& expect, const TutorialG
         case ScriptCommandType::ExpectSelected: {
             const GameObject* selected = game.GetSelectedObject();
             const std::string actual = selected ? selected->GetName() : "";
-            why = "selected " + Quoted(actual);
+            why = "selected " + Quoted(actual) + ", expected " + Quoted(expect.name);
             return actual == expect.name;
         }
         case ScriptCommandType::ExpectHit: {
+            const std::string wanted = ", expected hit " + Quoted(expect.name);
             if (!last) {
-                why = "no ray has been cast yet";
+                why = "no ray has been cast yet" + wanted;
                 return false;
             }
             const std::string actual = last->hit ? last->objectName : "";
-            why = last->hit ? "the last ray hit " + Quoted(actual) : "the last ray missed";
+            why = (last->hit ? "the last ray hit " + Quoted(actual) : "the last ray missed") + wanted;
             return actual == expect.name;
         }
         case ScriptCommandType::ExpectDistance: {
+            char wanted[96];
+            std::snprintf(wanted, sizeof wanted, ", expected distance %.6g +- %.6g", expect.distance, expect.tolerance);
             if (!last || !last->hit) {
-                why = last ? "the last ray missed" : "no ray has been cast yet";
+                why = std::string(last ? "the last ray missed" : "no ray has been cast yet") + wanted;
                 return false;
             }
             char text[96];
             std::snprintf(text, sizeof text, "the last ray hit at distance %.6g", last->collision.rayDistance);
-            why = text;
+            why = std::string(text) + wanted;
             return std::fabs(last->collision.rayDistance - expect.distance) <= expect.tolerance;
         }
         case ScriptCommandType::ExpectSees: {

@@ -6,7 +6,7 @@
 #include <string>
 
 namespace NCL::CSC8503 {
-    // True when the expectation holds. On false, `why` says what was found instead, e.g.
-    // "selected 'sphere-1-2'" or "the last ray missed"; on true, what was checked.
+    // True when the expectation holds. `why` says what was found, then what was expected, e.g.
+    // "selected 'sphere-1-2', expected 'cube-0-4'" or "the last ray missed, expected hit 'floor'".
     bool CheckExpectation(const ScriptCommand& expect, const TutorialGame& game, std::string& why);
 }

@@ -18,7 +18,13 @@ set(NCL_ROBUSTNESS_CASES
     NoGLBackend BadGLEnvironment AssetsMissing ShaderMissing ShaderBroken ShaderBinary TextureMissing MeshMissing MeshBroken
     TextureCorrupt TextureNotPNG
     OutUnderRegularFile OutIsRegularFile DiskFull OutputUnwritable DumpSceneDevFull DumpSceneNoFolder
-    KilledRunLeavesCompleteFiles LongRunFlatMemory DefaultDemoRun)
+    KilledRunLeavesCompleteFiles LongRunFlatMemory DefaultDemoRun
+    UnreadableScriptPrivateCheckout DumpSceneIsFolder DumpSceneOwnOutput
+    EventLogSymlink EventLogHardLink EventLogFifo SymlinkedSubfolder LongName FileAndFolder EventLogAsFolder
+    DuplicateName FolderAtOutputName PathTooLong
+    StdoutClosedReader StdoutFull FileSizeLimit EventLogSizeLimit ConcurrentRuns OutRemovedMidRun
+    StaleTemporaries SigTerm SigInt
+    OutEmpty MsaaNotAllowed EmptyScriptArgument OutDanglingSymlink ClickAtWidth ExpectQuotesBoth NoShaderCache FramebufferTooBig)
 foreach(case ${NCL_ROBUSTNESS_CASES})
     add_test(NAME Robustness.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_cases.sh ${case})
     set_tests_properties(Robustness.${case} PROPERTIES

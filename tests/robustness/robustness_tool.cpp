@@ -1,10 +1,12 @@
 // Helper for the robustness tests (demo_cases.sh), so they need nothing but bash:
 //   robustness-tool check-outputs DIR   every *.png under DIR decodes, every line of every
 //                                        events.jsonl parses as a JSON object and ends in '\n';
-//                                        prints "pngs N, events N, temporaries N"; exit 1 if not.
+//                                        prints "pngs N, events N, temporaries N" (temporaries:
+//                                        OutputFolder's .ncl-*.tmp and the older .NAME.tmp.*); exit 1 if not.
 //   robustness-tool maxrss CMD ARGS...  runs CMD, prints "maxrss KIB" (the child's peak resident
 //                                        set, getrusage) on stderr, exits with CMD's status.
 #include "ImageReader.h"
+#include "OutputFolder.h"
 
 #include <nlohmann/json.hpp>
 
@@ -24,11 +26,15 @@ namespace {
     int CheckOutputs(const fs::path& dir) {
         int pngs = 0, events = 0, temporaries = 0, bad = 0;
         for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
+            const std::string name = e.path().filename().string();
+            if (NCL::Rendering::IsTemporaryName(name) || (name.starts_with(".") && name.find(".tmp.") != std::string::npos)) {
+                ++temporaries;   // an atomic write in flight when the process died (any file type)
+                continue;
+            }
             if (!e.is_regular_file()) {
                 continue;
             }
-            const std::string name = e.path().filename().string();
-            if (name.starts_with(".") && name.find(".tmp.") != std::string::npos) {
+            if (false) {
                 ++temporaries;   // an atomic write in flight when the process died
             } else if (e.path().extension() == ".png") {
                 NCL::Rendering::Image image;

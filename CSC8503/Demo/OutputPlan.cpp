@@ -1,0 +1,126 @@
+#include "OutputPlan.h"
+
+#include <sys/stat.h>
+
+#include <map>
+#include <string_view>
+
+using namespace NCL::CSC8503;
+namespace fs = std::filesystem;
+
+namespace {
+    bool IsOutput(const ScriptCommand& c) {
+        return c.type == ScriptCommandType::Screenshot || c.type == ScriptCommandType::Pickmap;
+    }
+    std::string Place(const Script& script, const ScriptCommand& c) {
+        return script.fileName + ":" + std::to_string(c.line) + ":" + std::to_string(c.column);
+    }
+    const char* What(const ScriptCommand& c) { return c.type == ScriptCommandType::Pickmap ? "pickmap" : "screenshot"; }
+    std::string Formatted(float v) {
+        std::string s = std::to_string(v);
+        s.erase(s.find_last_not_of('0') + 1);
+        if (!s.empty() && s.back() == '.') s.pop_back();
+        return s;
+    }
+    fs::path Canonical(const fs::path& p) {
+        std::error_code ec;
+        fs::path c = fs::weakly_canonical(fs::absolute(p, ec), ec);
+        return ec ? p.lexically_normal() : c.lexically_normal();
+    }
+}
+
+std::string NCL::CSC8503::CheckScriptPlan(const Script& script) {
+    std::string problems;
+    std::map<std::string, const ScriptCommand*> files;    // name -> command writing it
+    std::map<std::string, const ScriptCommand*> folders;  // folder prefix -> first command using it
+    const std::string lock(Rendering::OutputFolder::LockFileName);
+    for (const ScriptCommand& c : script.commands) {
+        if (c.type == ScriptCommandType::Click && c.hasPoint &&
+            (c.point.x >= static_cast<float>(script.windowWidth) || c.point.y >= static_cast<float>(script.windowHeight))) {
+            problems += Place(script, c) + ": click position (" + Formatted(c.point.x) + ", " + Formatted(c.point.y) +
+                        ") is not a pixel of the " + std::to_string(script.windowWidth) + "x" +
+                        std::to_string(script.windowHeight) + " window (x 0 to " +
+                        std::to_string(script.windowWidth - 1) + ", y 0 to " + std::to_string(script.windowHeight - 1) +
+                        ")\n";
+        }
+        if (!IsOutput(c)) continue;
+        const std::string head = Place(script, c) + ": " + What(c) + " name '" + c.name + "' ";
+        for (std::size_t slash = c.name.find('/'); slash != std::string::npos; slash = c.name.find('/', slash + 1)) {
+            const std::string folder = c.name.substr(0, slash);
+            const std::string component = folder.substr(folder.rfind('/') == std::string::npos ? 0 : folder.rfind('/') + 1);
+            if (folder == EventLogName || component == lock) {
+                problems += head + "uses '" + folder + "' as a folder, but that is the " +
+                            (folder == EventLogName ? "event log's name" : "lock file's name") + "\n";
+            } else if (const auto f = files.find(folder); f != files.end()) {
+                problems += head + "uses '" + folder + "' as a folder, but line " + std::to_string(f->second->line) +
+                            " writes the file '" + folder + "'\n";
+            }
+            folders.emplace(folder, &c);
+        }
+        if (const auto d = folders.find(c.name); d != folders.end() && d->second != &c) {
+            problems += head + "is a file, but line " + std::to_string(d->second->line) + " writes '" +
+                        d->second->name + "' inside it as a folder\n";
+        }
+        files.emplace(c.name, &c);
+    }
+    return problems;
+}
+
+std::string NCL::CSC8503::ResolveSceneDump(const std::string& dump, const std::string& outDir, const Script& script,
+                                           SceneDumpTarget& target) {
+    const std::string head = "--dump-scene: '" + dump + "' ";
+    const fs::path path(dump);
+    const std::string leaf = path.filename().string();
+    if (leaf.empty() || leaf == "." || leaf == "..") {
+        return head + "names a folder; give a file name (e.g. scene.json)";
+    }
+    struct stat st {};
+    if (::lstat(dump.c_str(), &st) == 0) {
+        if (S_ISDIR(st.st_mode)) {
+            return head + "is a folder; give a file name (e.g. scene.json)";
+        }
+        if (!S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode)) {
+            return head + "exists and is not a regular file; not replaced";
+        }
+    }
+    const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
+    const fs::path canonicalParent = Canonical(parent);
+    const fs::path canonicalOut = Canonical(outDir);
+    target.folder = parent;
+    target.name = leaf;
+    target.inOutFolder = canonicalParent == canonicalOut;
+    if (!target.inOutFolder) {
+        std::error_code ec;
+        if (!fs::is_directory(parent, ec)) {
+            return head + "cannot be written: its folder '" + parent.string() + "' does not exist";
+        }
+    }
+    const fs::path canonicalDump = canonicalParent / leaf;
+    auto ownOutput = [&](const std::string& name) { return Canonical(canonicalOut / name) == canonicalDump; };
+    if (ownOutput(EventLogName)) {
+        return head + "is the run's own event log (" + (fs::path(outDir) / EventLogName).string() + ")";
+    }
+    if (ownOutput(std::string(Rendering::OutputFolder::LockFileName))) {
+        return head + "is the run's lock file";
+    }
+    for (const ScriptCommand& c : script.commands) {
+        if (IsOutput(c) && ownOutput(c.name)) {
+            return head + "is the run's own " + What(c) + " '" + c.name + "' (" + Place(script, c) + ")";
+        }
+    }
+    return {};
+}
+
+std::string NCL::CSC8503::CheckFolderPlan(const Script& script, const Rendering::OutputFolder& folder) {
+    std::string problems;
+    if (const std::string why = folder.CheckName(EventLogName); !why.empty()) {
+        problems += folder.Display(EventLogName) + ": the event log " + why + "\n";
+    }
+    for (const ScriptCommand& c : script.commands) {
+        if (!IsOutput(c)) continue;
+        if (const std::string why = folder.CheckName(c.name); !why.empty()) {
+            problems += Place(script, c) + ": " + What(c) + " name '" + c.name + "' " + why + "\n";
+        }
+    }
+    return problems;
+}
