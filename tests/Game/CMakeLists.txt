@@ -6,6 +6,7 @@ set(game_demo_tests)
 if(TARGET CSC8503Demo)
     set(game_demo_tests
         TutorialGameTests.cpp
+        TutorialGameFurtherWorkTests.cpp
         DemoRunTests.cpp
         DemoGoldenTests.cpp
         ScriptDistanceTests.cpp
