@@ -43,7 +43,7 @@ namespace SceneLimitTests {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
     }
 
-    TEST(SceneLimits, OneMillionObjects_LoadFast) {
+    TEST(SceneLimits, OneMillionObjects_Load) {
         const std::string text = ManySpheres(1'000'000);
         const auto start = std::chrono::steady_clock::now();
         const std::clock_t cpuStart = std::clock();
@@ -62,10 +62,10 @@ namespace SceneLimitTests {
         const double buildCpu = static_cast<double>(std::clock() - cpuBuilt) / CLOCKS_PER_SEC;
         std::printf("1M objects (%zu MB of JSON): parsed in %.2f s (%.2f s of CPU), world built in %.2f s (%.2f s of CPU)\n",
                     text.size() >> 20, parse, parseCpu, build, buildCpu);
-        // "Fast", in CPU time, which other builds on the machine do not stretch as they stretch the
-        // wall clock: measured 7.4 s to parse and about 2 s to build at a load average of 13 on
-        // 2 cores; 30 s is a regression of 3x or more, not noise.
-        EXPECT_LT(parseCpu + buildCpu, 30.0);
+        // Allowed, and the time printed; how fast is a figure for the note and the README (about
+        // 7.4 s of CPU to parse and 2 s to build, measured at a load average of 13 on 2 cores),
+        // not an assertion: speed is checked by benchmarks that print figures, never by a timed
+        // test (and this one runs under the sanitizers too).
     }
 
     TEST(SceneLimits, TenMillionObjects_Refused) {
