@@ -211,14 +211,18 @@ case "$case_name" in
         fi
         cat log; echo "staged with: $how"
         [ "$got" -eq 4 ] || fail "exit code $got, expected 4"
-        grep -qE "a.png: write failed: (No space left on device|File too large)" log || fail "no reason given"
+        if [ "$how" = "tmpfs of 64 KiB" ]; then
+            grep -q "a.png: write failed: No space left on device" log || fail "no reason given"
+        else
+            grep -q "a.png: file size limit exceeded" log || fail "no reason given"
+        fi
         [ ! -e small/out/a.png ] || fail "a partial a.png is left"
         complete_outputs small/out ;;
     OutputUnwritable)
         if mount_tmpfs ro ro,size=64k; then
             OUT=ro/out run_script 4 "ro/out: cannot create output folder: Read-only file system" "$shot"
         elif [ "$(id -u)" -ne 0 ]; then
-            mkdir ro && chmod 555 ro
+            mkdir -p ro && chmod 555 ro  # mount_tmpfs made the folder before its mount failed
             OUT=ro/out run_script 4 "ro/out: cannot create output folder: Permission denied" "$shot"
         else
             skip "root without mount: cannot make a folder unwritable"
