@@ -2,6 +2,9 @@
 // every rule fails with the place and the rule. Pictures: none; the scenes as text or files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -42,9 +45,51 @@ namespace SceneFileTests {
         EXPECT_EQ(maze.scene.objects[1].volume.obj, (kScenes / ".." / "Meshes" / "maze.obj").lexically_normal().string());
     }
 
+    // Same structure, strings and flags; numbers within 8 float ulps (|a - b| <= 8 * 2^-23 *
+    // max(|a|, |b|), or both below 1e-30). The seeded world's rotations come from sinf/cosf/acosf,
+    // whose last bit may differ between builds (the asan preset's -O1 against -O2); the file is
+    // a dump of the -O2 build, and the round-trip tests compare exactly.
+    ::testing::AssertionResult SameWithinUlps(const nlohmann::json& a, const nlohmann::json& b, const std::string& at) {
+        if (a.is_number() && b.is_number()) {
+            const double x = a.get<double>(), y = b.get<double>();
+            const double scale = std::max(std::fabs(x), std::fabs(y));
+            if (std::fabs(x - y) <= 8.0 * std::ldexp(1.0, -23) * scale || scale < 1e-30) {
+                return ::testing::AssertionSuccess();
+            }
+            return ::testing::AssertionFailure() << at << ": " << x << " against " << y;
+        }
+        if (a.type() != b.type() || a.size() != b.size()) {
+            return ::testing::AssertionFailure() << at << ": " << a.dump().substr(0, 200) << " against " << b.dump().substr(0, 200);
+        }
+        if (a.is_object()) {
+            for (auto it = a.begin(); it != a.end(); ++it) {
+                if (!b.contains(it.key())) {
+                    return ::testing::AssertionFailure() << at << "/" << it.key() << " missing";
+                }
+                if (auto r = SameWithinUlps(it.value(), b.at(it.key()), at + "/" + it.key()); !r) {
+                    return r;
+                }
+            }
+            return ::testing::AssertionSuccess();
+        }
+        if (a.is_array()) {
+            for (size_t i = 0; i < a.size(); ++i) {
+                if (auto r = SameWithinUlps(a[i], b[i], at + "/" + std::to_string(i)); !r) {
+                    return r;
+                }
+            }
+            return ::testing::AssertionSuccess();
+        }
+        if (a == b) {
+            return ::testing::AssertionSuccess();
+        }
+        return ::testing::AssertionFailure() << at << ": " << a.dump() << " against " << b.dump();
+    }
+
     TEST(SceneFile, DefaultScene_IsTheSeededWorld) {
-        // The demo's default world is the file; the file must be TutorialGame(1234)'s world,
-        // every value equal to the float (the same JSON as the seeded world's dump).
+        // The demo's default world is the file; the file must be TutorialGame(1234)'s world
+        // (the same JSON as the seeded world's dump, numbers to the last bits of the C library's
+        // trigonometry: SameWithinUlps).
         const SceneLoadResult r = LoadSceneFile(kScenes / "default.json");
         ASSERT_TRUE(r.Ok()) << r.error;
         TutorialGame seeded(1234, NCL_ASSET_DIR);
@@ -55,9 +100,9 @@ namespace SceneFileTests {
         const nlohmann::json a = SceneToJson(seeded.GetWorld(), Vector2(1280, 720), options);
         options.colour = [&](const GameObject& o) { return fromFile.BaseColour(o); };
         const nlohmann::json b = SceneToJson(fromFile.GetWorld(), Vector2(1280, 720), options);
-        EXPECT_EQ(a, b);
+        EXPECT_TRUE(SameWithinUlps(a, b, ""));
         std::ifstream in(kScenes / "default.json");
-        EXPECT_EQ(nlohmann::json::parse(in), a) << "Assets/Scenes/default.json is not the seeded world";
+        EXPECT_TRUE(SameWithinUlps(nlohmann::json::parse(in), a, "")) << "Assets/Scenes/default.json is not the seeded world";
     }
 
     TEST(SceneFile, Defaults_AreTheDocumentedOnes) {
