@@ -103,6 +103,9 @@ namespace {
         // Applies the frame's window command; returns the frame's camera placement, if any.
         int ApplyBefore(const ScriptFrame& frame, std::optional<CameraPlacement>& camera);
         int Observe(const ScriptCommand& c, const InputState& input, bool& drawn);
+        // The latest frame (drawn once per frame, with the cursor at the mouse) or the pick map
+        // of the same view, read into `image`.
+        Status Capture(bool pick, const InputState& input, bool& drawn);
         int Finish();
 
         const DemoOptions& options;
@@ -299,24 +302,24 @@ namespace {
         return -1;
     }
 
+    Status DemoSession::Capture(bool pick, const InputState& input, bool& drawn) {
+        if (pick) {
+            return renderer->RenderPickMap(game->GetWorld(), image);
+        }
+        RenderFrameOptions frameOptions;
+        frameOptions.cursor = input.mouse.GetAbsolutePosition();
+        Status s = drawn ? Status::Ok() : renderer->Render(game->GetWorld(), frameOptions);
+        drawn = drawn || s.IsOk();
+        return s ? renderer->ReadPixels(image) : s;
+    }
+
     int DemoSession::Observe(const ScriptCommand& c, const InputState& input, bool& drawn) {
         const Script& script = runner->GetScript();
         switch (c.type) {
             case ScriptCommandType::Screenshot:
             case ScriptCommandType::Pickmap: {
                 const bool pick = c.type == ScriptCommandType::Pickmap;
-                Status s;
-                if (pick) {
-                    s = renderer->RenderPickMap(game->GetWorld(), image);
-                } else {
-                    RenderFrameOptions frameOptions;
-                    frameOptions.cursor = input.mouse.GetAbsolutePosition();
-                    s = drawn ? Status::Ok() : renderer->Render(game->GetWorld(), frameOptions);
-                    drawn = drawn || s.IsOk();
-                    if (s) {
-                        s = renderer->ReadPixels(image);
-                    }
-                }
+                Status s = Capture(pick, input, drawn);
                 if (!s) {
                     return Fail(ExitBadEnvironment, Place(script, c) + ": " + s.Message());
                 }
@@ -330,16 +333,7 @@ namespace {
             case ScriptCommandType::ExpectImage:
             case ScriptCommandType::ExpectPick: {
                 const bool pick = c.type == ScriptCommandType::ExpectPick;
-                Status s;
-                if (pick) {
-                    s = renderer->RenderPickMap(game->GetWorld(), image);
-                } else {
-                    RenderFrameOptions frameOptions;
-                    frameOptions.cursor = input.mouse.GetAbsolutePosition();
-                    s = drawn ? Status::Ok() : renderer->Render(game->GetWorld(), frameOptions);
-                    drawn = drawn || s.IsOk();
-                    s = s ? renderer->ReadPixels(image) : s;
-                }
+                Status s = Capture(pick, input, drawn);
                 if (!s) {
                     return Fail(ExitBadEnvironment, Place(script, c) + ": " + s.Message());
                 }
