@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target for DURATION seconds (default 60) from its seed corpus and fails
+# Runs every libFuzzer target (one per tests/fuzz/corpus/<target>/) for DURATION seconds (default 60) from its seed corpus and fails
 # on the first crash, leak, timeout or out-of-memory.
 #   tests/fuzz/run_all.sh [DURATION]          (after: cmake --preset fuzz && cmake --build --preset fuzz)
 # New inputs that reach new code go to build/fuzz/corpus/<target>/ (the seeds stay as they are);
@@ -14,7 +14,9 @@ build=${FUZZ_BUILD:-build/fuzz}
 status=0
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=1:halt_on_error=1"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:+$UBSAN_OPTIONS:}print_stacktrace=1:halt_on_error=1"
-for target in script image json obj scene; do
+# Every seed-corpus folder is a target (tests/fuzz/CMakeLists.txt builds fuzz-<folder> for each).
+for dir in tests/fuzz/corpus/*/; do
+    target=$(basename "$dir")
     bin="$build/tests/fuzz/fuzz-$target"
     [ -x "$bin" ] || { echo "missing $bin: cmake --preset fuzz && cmake --build --preset fuzz" >&2; exit 2; }
     work="$build/corpus/$target"
