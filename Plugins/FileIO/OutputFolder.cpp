@@ -393,7 +393,8 @@ namespace NCL::Rendering {
         return Replace(name, nullptr, 0, &fd);
     }
 
-    Status OutputFolder::Replace(std::string_view name, const void* data, std::size_t size, int* streamFd) {
+    Status OutputFolder::BeginFile(std::string_view name, PendingFile& out, bool append) {
+        out.Discard();
         const std::string shown = Display(name);
         if (!ValidName(name)) {
             return Status::Error(shown + ": not a relative name inside the output folder");
@@ -417,7 +418,7 @@ namespace NCL::Rendering {
         for (int attempt = 0; attempt < 100 && fd.fd < 0; ++attempt) {
             temporary = TemporaryName(::getpid(), temporaryCounter.fetch_add(1));
             fd.fd = ::openat(parent.fd, temporary.c_str(),
-                             O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC | (streamFd ? O_APPEND : 0), 0666);
+                             O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC | (append ? O_APPEND : 0), 0666);
             if (fd.fd < 0 && errno != EEXIST) {
                 return Status::Error(shown + ": cannot create temporary file: " + Reason(errno));
             }
@@ -425,42 +426,90 @@ namespace NCL::Rendering {
         if (fd.fd < 0) {
             return Status::Error(shown + ": cannot create temporary file: " + Reason(EEXIST));
         }
-        auto abandon = [&](const std::string& what) {
-            ::close(fd.Release());
-            ::unlinkat(parent.fd, temporary.c_str(), 0);
-            return Status::Error(shown + ": " + what);
-        };
-        if (size > 0) {
-            if (const int e = WriteAll(fd.fd, static_cast<const unsigned char*>(data), size); e != 0) {
-                return abandon(WriteFailure(e));
-            }
+        out.parentFd = parent.Release();
+        out.fd = fd.Release();
+        out.temporary = std::move(temporary);
+        out.leaf = std::move(leaf);
+        out.shown = shown;
+        return Status::Ok();
+    }
+
+    PendingFile::~PendingFile() { Discard(); }
+
+    void PendingFile::Discard() {
+        if (fd >= 0) ::close(fd);
+        if (parentFd >= 0) {
+            ::unlinkat(parentFd, temporary.c_str(), 0);
+            ::close(parentFd);
         }
+        fd = parentFd = -1;
+    }
+
+    Status PendingFile::Write(const void* data, std::size_t size) {
+        if (fd < 0) {
+            return Status::Error(shown + ": not open");
+        }
+        if (const int e = WriteAll(fd, static_cast<const unsigned char*>(data), size); e != 0) {
+            const Status failed = Status::Error(shown + ": " + WriteFailure(e));
+            Discard();
+            return failed;
+        }
+        return Status::Ok();
+    }
+
+    Status PendingFile::Commit() { return Publish(nullptr); }
+
+    Status PendingFile::CommitKeepingOpen(int& streamFd) {
+        streamFd = -1;
+        return Publish(&streamFd);
+    }
+
+    Status PendingFile::Publish(int* streamFd) {
+        if (fd < 0 || parentFd < 0) {
+            return Status::Error(shown + ": not open");
+        }
+        auto fail = [&](const std::string& what) {
+            const Status failed = Status::Error(shown + ": " + what);
+            Discard();
+            return failed;
+        };
         if (!streamFd) {
-            if (::fsync(fd.fd) != 0) {
-                return abandon("fsync failed: " + Reason(errno));
+            if (::fsync(fd) != 0) {
+                return fail("fsync failed: " + Reason(errno));
             }
-            if (::close(fd.Release()) != 0) {
-                const int e = errno;
-                ::unlinkat(parent.fd, temporary.c_str(), 0);
-                return Status::Error(shown + ": close failed: " + Reason(e));
+            const int closed = ::close(fd);
+            fd = -1;
+            if (closed != 0) {
+                return fail("close failed: " + Reason(errno));
             }
         }
         struct stat existing {};
-        if (::fstatat(parent.fd, leaf.c_str(), &existing, AT_SYMLINK_NOFOLLOW) == 0 && S_ISDIR(existing.st_mode)) {
-            if (fd.fd >= 0) ::close(fd.Release());
-            ::unlinkat(parent.fd, temporary.c_str(), 0);
-            return Status::Error(shown + ": is a folder; not replaced");
+        if (::fstatat(parentFd, leaf.c_str(), &existing, AT_SYMLINK_NOFOLLOW) == 0 && S_ISDIR(existing.st_mode)) {
+            return fail("is a folder; not replaced");
         }
-        if (::renameat(parent.fd, temporary.c_str(), parent.fd, leaf.c_str()) != 0) {
-            const int e = errno;
-            if (fd.fd >= 0) ::close(fd.Release());
-            ::unlinkat(parent.fd, temporary.c_str(), 0);
-            return Status::Error(shown + ": rename failed: " + Reason(e));
+        if (::renameat(parentFd, temporary.c_str(), parentFd, leaf.c_str()) != 0) {
+            return fail("rename failed: " + Reason(errno));
         }
-        ::fsync(parent.fd);  // durability of the rename; the file is complete either way
+        ::fsync(parentFd);  // durability of the rename; the file is complete either way
+        ::close(parentFd);
+        parentFd = -1;
         if (streamFd) {
-            *streamFd = fd.Release();
+            *streamFd = fd;
+            fd = -1;
         }
         return Status::Ok();
+    }
+
+    Status OutputFolder::Replace(std::string_view name, const void* data, std::size_t size, int* streamFd) {
+        PendingFile pending;
+        if (Status s = BeginFile(name, pending, streamFd != nullptr); !s) {
+            return s;
+        }
+        if (size > 0) {
+            if (Status s = pending.Write(data, size); !s) {
+                return s;
+            }
+        }
+        return streamFd ? pending.CommitKeepingOpen(*streamFd) : pending.Commit();
     }
 }
