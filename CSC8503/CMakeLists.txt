@@ -35,6 +35,7 @@ endif()
 # The demo: TutorialGame driven by a script, rendered headless to PNGs, with an event log.
 if(TARGET GameTechRenderer AND TARGET CSC8503Script)
     find_package(CLI11 REQUIRED)
+    find_package(pugixml REQUIRED)   # --junit (Debian: libpugixml-dev)
     add_library(CSC8503Demo STATIC
         Demo/DemoOptions.cpp
         Demo/DemoRun.cpp
@@ -42,11 +43,16 @@ if(TARGET GameTechRenderer AND TARGET CSC8503Script)
         Demo/EventLog.cpp
         Demo/Expectations.cpp
         Demo/OutputPlan.cpp
+        Demo/JUnitReport.cpp
         Demo/PictureChecks.cpp
+        Demo/ProgressLine.cpp
+        Demo/ReportPage.cpp
+        Demo/RunRecord.cpp
+        Demo/RunWriters.cpp
     )
     target_include_directories(CSC8503Demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Demo)
     target_link_libraries(CSC8503Demo PUBLIC CSC8503Game CSC8503Records CSC8503Script GameTechRenderer OpenGLRendering
-        CLI11::CLI11 PRIVATE ncl_warnings)
+        NCLVideo CLI11::CLI11 PRIVATE pugixml ncl_warnings)
 
     add_executable(csc8503-demo main.cpp)
     target_link_libraries(csc8503-demo PRIVATE CSC8503Demo ncl_warnings)

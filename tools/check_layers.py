@@ -54,6 +54,7 @@ ARROWS = "arrows point Maths <- Collision <- World <- Plugins <- CSC8503"
 # module and every module in its subfolders; a rule never applies to a module inside `used`.
 MODULE_RULES = (
     ("Plugins/FileIO", "Plugins/OpenGLRendering", "FileIO is GL-free"),
+    ("Plugins/Video", "Plugins/OpenGLRendering", "Video is GL-free"),
     ("Plugins/OpenGLRendering", "Plugins/OpenGLRendering/Scene",
      "Scene builds on OpenGLRendering"),
 )

@@ -1,5 +1,8 @@
 #include "DemoOptions.h"
 
+#include "ScriptOutputNames.h"
+#include "VideoFormat.h"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -31,6 +34,14 @@ int NCL::CSC8503::ParseDemoOptions(int argc, char** argv, DemoOptions& out) {
     app.add_option("--msaa", msaa, "Multisample count for screenshots: 1 (off) or 4")->capture_default_str();
     app.add_flag("--no-shader-cache", out.noShaderCache,
                  "Tell Mesa not to write its shader cache (under $HOME/.cache by default)");
+    app.add_flag("--report", out.report, "Write report.html in the output folder: the run in a browser, offline");
+    app.add_option("--junit", out.junit, "Write JUnit XML, one test case per expect line, to NAME.xml in the output folder");
+    app.add_option("--video", out.video,
+                   "Draw every frame and encode them to NAME in the output folder: .mp4 (H.264), .webm (VP9) or .gif");
+    app.add_option("--video-fps", out.videoFps, "Frames per second of the video (default 60, the script's rate)")
+        ->check(CLI::Range(1, Rendering::MaxVideoFps));
+    app.add_option("--video-encoder", out.videoEncoder,
+                   "libavcodec encoder for --video (default: libx264, libvpx-vp9 or gif by the extension)");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -43,6 +54,27 @@ int NCL::CSC8503::ParseDemoOptions(int argc, char** argv, DemoOptions& out) {
     }
     if (out.outDir.empty()) {
         std::fprintf(stderr, "--out: the output folder name is empty\n");
+        return ExitBadUsage;
+    }
+    if (!out.junit.empty()) {
+        if (const std::string why = CheckOutputName(out.junit, ".xml"); !why.empty()) {
+            std::fprintf(stderr, "--junit: name '%s' %s (it is written inside --out)\n", out.junit.c_str(), why.c_str());
+            return ExitBadUsage;
+        }
+    }
+    if (!out.video.empty()) {
+        const Rendering::VideoFormat* format = Rendering::VideoFormatFor(out.video);
+        if (!format) {
+            std::fprintf(stderr, "--video: '%s' has an unknown video extension; use %s\n", out.video.c_str(),
+                         Rendering::KnownVideoFormats().c_str());
+            return ExitBadUsage;
+        }
+        if (const std::string why = CheckOutputName(out.video, format->extension); !why.empty()) {
+            std::fprintf(stderr, "--video: name '%s' %s (it is written inside --out)\n", out.video.c_str(), why.c_str());
+            return ExitBadUsage;
+        }
+    } else if (!out.videoEncoder.empty()) {
+        std::fprintf(stderr, "--video-encoder: given without --video\n");
         return ExitBadUsage;
     }
     if (msaa != "1" && msaa != "4") {

@@ -2,6 +2,8 @@
 // The demo's command line:
 //   csc8503-demo [SCRIPT] [--out DIR] [--gl auto|egl-device|egl-surfaceless|osmesa] [--size WxH]
 //                [--dump-scene FILE] [--assets DIR] [--msaa 1|4] [--no-shader-cache]
+//                [--report] [--junit NAME.xml] [--video NAME.mp4|.webm|.gif] [--video-fps N]
+//                [--video-encoder NAME]
 #include <string>
 
 namespace NCL::CSC8503 {
@@ -30,8 +32,15 @@ namespace NCL::CSC8503 {
         std::string assets;       // empty: the compiled-in asset folder
         int msaa = 4;
         bool noShaderCache = false;  // sets MESA_SHADER_CACHE_DISABLE=true before the GL context
+        bool report = false;         // --report: report.html in --out (ReportPage.h)
+        std::string junit;           // --junit NAME.xml inside --out (JUnitReport.h); empty: none
+        std::string video;           // --video NAME inside --out (Plugins/Video); empty: none
+        int videoFps = 60;           // --video-fps, 1..240
+        std::string videoEncoder;    // --video-encoder: a libavcodec encoder name; empty: the format's
         bool stdoutClosed = false;   // set by main when fd 1 was closed at start (reported, exit 4)
     };
+
+    inline constexpr const char* ReportName = "report.html";
 
     // Parses argv. Returns -1 to go on, else the exit code to stop with (0 after --help).
     int ParseDemoOptions(int argc, char** argv, DemoOptions& out);

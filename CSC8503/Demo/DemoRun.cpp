@@ -11,6 +11,8 @@
 #include "PNGWriter.h"
 #include "DemoScene.h"
 #include "PictureChecks.h"
+#include "ProgressLine.h"
+#include "RunWriters.h"
 #include "SceneJson.h"
 #include <nlohmann/json.hpp>
 #include "ScriptRunner.h"
@@ -20,6 +22,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdarg>
 #include <cstdio>
@@ -37,6 +40,7 @@ namespace fs = std::filesystem;
 
 namespace {
     volatile std::sig_atomic_t stopSignal = 0;
+    ProgressLine* progress = nullptr;  // the run's, cleared before any other line is printed
 
     void OnStopSignal(int sig) { stopSignal = sig; }
 
@@ -44,6 +48,7 @@ namespace {
     // device shows up here as an errno, remembered once; the run goes on and ends with exit 4.
     int stdoutError = 0;
     void Say(const char* format, ...) {
+        if (progress) progress->Clear();
         va_list args;
         va_start(args, format);
         const int n = std::vprintf(format, args);
@@ -74,6 +79,7 @@ namespace {
     }
 
     int Fail(int code, const std::string& message) {
+        if (progress) progress->Clear();
         std::fprintf(stderr, "%s\n", message.c_str());
         return code;
     }
@@ -85,7 +91,13 @@ namespace {
     // Everything a run holds once it has started: set up by Start, advanced frame by frame.
     class DemoSession {
     public:
-        explicit DemoSession(const DemoOptions& options) : options(options) {}
+        explicit DemoSession(const DemoOptions& options)
+            : options(options), writers(options), progressLine(::isatty(STDERR_FILENO) == 1) {
+            progress = &progressLine;
+        }
+        ~DemoSession() { progress = nullptr; }
+        DemoSession(const DemoSession&) = delete;
+        DemoSession& operator=(const DemoSession&) = delete;
 
         // Parses the script, creates the output folder, the GL context, the renderer and the
         // log, in that order, so that a bad script fails before anything is written.
@@ -106,6 +118,12 @@ namespace {
         // The latest frame (drawn once per frame, with the cursor at the mouse) or the pick map
         // of the same view, read into `image`.
         Status Capture(bool pick, const InputState& input, bool& drawn);
+        // Notes the frame's script lines and clicks in the run's record.
+        void RecordFrame(const ScriptFrame& frame, const InputState& input);
+        void RecordExpectation(const ScriptCommand& c, bool passed, const std::string& why,
+                               std::chrono::steady_clock::time_point checkStart);
+        // With --video: the frame drawn (if no observer drew it) and encoded.
+        int EncodeFrame(const ScriptFrame& frame, const InputState& input, bool& drawn);
         int Finish();
 
         const DemoOptions& options;
@@ -122,6 +140,12 @@ namespace {
         std::unique_ptr<TutorialGame> game;
         std::unique_ptr<GameLoop> loop;
         RunTotals totals;
+        RunWriters writers;
+        ProgressLine progressLine;
+        std::vector<Vector2> frameClicks;  // the clicks of the current frame
+        std::int64_t frameIndex = 0;
+        bool imageIsFrame = false;         // `image` holds the current frame's picture
+        std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
         Image image;
         int width = 0;
         int height = 0;
@@ -145,12 +169,15 @@ namespace {
             }
             return Fail(ExitBadUsage, parsed.ErrorText());
         }
-        if (const std::string plan = CheckScriptPlan(parsed.script); !plan.empty()) {
+        writers.Record().SetScript(scriptPath, parsed.script.source);
+        writers.Record().timestamp = UtcTimestamp();
+        const std::vector<RunOutput> runOutputs = writers.Planned();
+        if (const std::string plan = CheckScriptPlan(parsed.script, runOutputs); !plan.empty()) {
             std::fprintf(stderr, "%s", plan.c_str());
             return ExitBadUsage;
         }
         if (!options.dumpScene.empty()) {
-            if (const std::string why = ResolveSceneDump(options.dumpScene, options.outDir, parsed.script, dumpTarget);
+            if (const std::string why = ResolveSceneDump(options.dumpScene, options.outDir, parsed.script, dumpTarget, runOutputs);
                 !why.empty()) {
                 return Fail(ExitBadUsage, why);
             }
@@ -164,6 +191,9 @@ namespace {
         }
         width = parsed.script.windowWidth;
         height = parsed.script.windowHeight;
+        if (const int code = writers.CheckVideo(width, height); code >= 0) {
+            return code;   // before any output: a video that cannot be made writes nothing
+        }
         runner = std::make_unique<ScriptRunner>(std::move(parsed.script));
         const Script& script = runner->GetScript();
 
@@ -177,7 +207,7 @@ namespace {
             return Fail(ExitIOFailure, s.Message());
         }
         out->RemoveStaleTemporaries();
-        if (const std::string plan = CheckFolderPlan(script, *out); !plan.empty()) {
+        if (const std::string plan = CheckFolderPlan(script, *out, runOutputs); !plan.empty()) {
             std::fprintf(stderr, "%s", plan.c_str());
             return ExitIOFailure;
         }
@@ -213,6 +243,14 @@ namespace {
         if (!game->MissingAssets().empty()) {
             return Fail(ExitBadEnvironment, game->MissingAssets());
         }
+        if (const int code = writers.OpenVideo(*out, width, height); code >= 0) {
+            return code;
+        }
+        RunRecord& record = writers.Record();
+        record.backend = context->Info().Describe();
+        record.width = width;
+        record.height = height;
+        record.msaa = options.msaa;
         if (Status s = log.Open(*out, EventLogName); !s) {
             return Fail(ExitIOFailure, s.Message());
         }
@@ -240,7 +278,8 @@ namespace {
                      "stopped by %s after frame %lld: wrote %s (%zu whole lines), %d screenshots, %d pickmaps%s\n", name,
                      static_cast<long long>(totals.frames), out ? out->Display(EventLogName).c_str() : EventLogName,
                      log.LinesWritten(), totals.screenshots, totals.pickmaps,
-                     options.dumpScene.empty() ? "" : "; no scene dump");
+                     options.dumpScene.empty() && writers.Planned().empty() ? ""
+                     : "; no scene dump, report, JUnit file or video");
         if (!closed) {
             std::fprintf(stderr, "%s\n", closed.Message().c_str());
         }
@@ -260,6 +299,7 @@ namespace {
             if (const int code = ApplyBefore(frame, camera); code >= 0) {
                 return code;
             }
+            RecordFrame(frame, input);
             const std::vector<RayEvent>& events = loop->Step(frame.dt, input, camera);
             if (!events.empty()) {
                 if (Status s = out->CheckStillThere(); !s) {
@@ -271,14 +311,24 @@ namespace {
                 if (Status s = log.Append(e); !s) {
                     return Fail(ExitIOFailure, s.Message());
                 }
+                if (options.report) {
+                    // Only the report lists them (memory stays flat otherwise), by the script's frame.
+                    writers.Record().rays.push_back(e);
+                    writers.Record().rays.back().frame = static_cast<int>(frame.index);
+                }
             }
             bool drawn = false;  // only frames someone looks at are drawn; the pixels are the same
+            imageIsFrame = false;
             for (const ScriptCommand* c : frame.after) {
                 if (const int code = Observe(*c, input, drawn); code >= 0) {
                     return code;
                 }
             }
+            if (const int code = EncodeFrame(frame, input, drawn); code >= 0) {
+                return code;
+            }
             totals.frames = runner->FramesRun();
+            progressLine.Update(totals.frames, runner->TotalFrames());
         }
         if (stopSignal != 0) {
             return Stop(stopSignal);
@@ -302,7 +352,37 @@ namespace {
         return -1;
     }
 
+    void DemoSession::RecordFrame(const ScriptFrame& frame, const InputState& input) {
+        RunRecord& record = writers.Record();
+        frameIndex = frame.index;
+        frameClicks.clear();
+        if (frame.source) {
+            record.LineRan(frame.source->line, frame.index);
+            if (frame.source->type == ScriptCommandType::Click && input.mouse.ButtonDown(frame.source->button)) {
+                frameClicks.push_back(input.mouse.GetAbsolutePosition());
+            }
+        }
+        for (const ScriptCommand* c : frame.before) record.LineRan(c->line, frame.index);
+        for (const ScriptCommand* c : frame.after) record.LineRan(c->line, frame.index);
+    }
+
+    int DemoSession::EncodeFrame(const ScriptFrame& frame, const InputState& input, bool& drawn) {
+        if (!writers.WantsEveryFrame()) {
+            return -1;
+        }
+        if (!imageIsFrame) {
+            if (Status s = Capture(false, input, drawn); !s) {
+                return Fail(ExitBadEnvironment, "--video: frame " + std::to_string(frame.index) + ": " + s.Message());
+            }
+        }
+        if (Status s = writers.AddFrame(image); !s) {
+            return Fail(ExitIOFailure, "--video: " + s.Message());
+        }
+        return -1;
+    }
+
     Status DemoSession::Capture(bool pick, const InputState& input, bool& drawn) {
+        imageIsFrame = false;
         if (pick) {
             return renderer->RenderPickMap(game->GetWorld(), image);
         }
@@ -310,7 +390,11 @@ namespace {
         frameOptions.cursor = input.mouse.GetAbsolutePosition();
         Status s = drawn ? Status::Ok() : renderer->Render(game->GetWorld(), frameOptions);
         drawn = drawn || s.IsOk();
-        return s ? renderer->ReadPixels(image) : s;
+        if (s) {
+            s = renderer->ReadPixels(image);
+            imageIsFrame = s.IsOk();
+        }
+        return s;
     }
 
     int DemoSession::Observe(const ScriptCommand& c, const InputState& input, bool& drawn) {
@@ -328,10 +412,12 @@ namespace {
                 }
                 Say("wrote %s\n", out->Display(c.name).c_str());
                 ++(pick ? totals.pickmaps : totals.screenshots);
+                writers.Record().captures.push_back({c.name, pick, c.line, frameIndex, frameClicks});
                 return -1;
             }
             case ScriptCommandType::ExpectImage:
             case ScriptCommandType::ExpectPick: {
+                const auto checkStart = std::chrono::steady_clock::now();
                 const bool pick = c.type == ScriptCommandType::ExpectPick;
                 Status s = Capture(pick, input, drawn);
                 if (!s) {
@@ -349,7 +435,11 @@ namespace {
                     }
                 }
                 ++(r.passed ? totals.expectPassed : totals.expectFailed);
+                RecordExpectation(c, r.passed, r.why, checkStart);
                 if (!r.passed) {
+                    for (const auto& picture : r.pictures) {
+                        writers.Record().expectations.back().pictures.push_back(picture.first);
+                    }
                     std::fprintf(stderr, "%s: expectation failed: %s\n", Place(script, c).c_str(), r.why.c_str());
                     for (const auto& picture : r.pictures) {
                         std::fprintf(stderr, "  wrote %s\n", out->Display(picture.first).c_str());
@@ -364,7 +454,10 @@ namespace {
             case ScriptCommandType::ExpectHit:
             case ScriptCommandType::ExpectDistance: {
                 std::string why;
-                if (CheckExpectation(c, *game, why)) {
+                const auto checkStart = std::chrono::steady_clock::now();
+                const bool passed = CheckExpectation(c, *game, why);
+                RecordExpectation(c, passed, why, checkStart);
+                if (passed) {
                     ++totals.expectPassed;
                 } else {
                     ++totals.expectFailed;
@@ -377,9 +470,38 @@ namespace {
         }
     }
 
+    void DemoSession::RecordExpectation(const ScriptCommand& c, bool passed, const std::string& why,
+                                        std::chrono::steady_clock::time_point checkStart) {
+        RunRecord& record = writers.Record();
+        RecordedExpectation e;
+        e.line = c.line;
+        e.column = c.column;
+        if (c.line >= 1 && static_cast<std::size_t>(c.line) <= record.scriptLines.size()) {
+            std::string text = record.scriptLines[c.line - 1];
+            text = text.substr(0, text.find('#'));
+            const std::size_t first = text.find_first_not_of(" \t");
+            e.text = first == std::string::npos ? "" : text.substr(first, text.find_last_not_of(" \t") - first + 1);
+        }
+        e.frame = frameIndex;
+        e.passed = passed;
+        e.why = why;
+        e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - checkStart).count();
+        record.expectations.push_back(std::move(e));
+    }
+
     int DemoSession::Finish() {
         if (Status s = log.Close(); !s) {
             return Fail(ExitIOFailure, s.Message());
+        }
+        RunRecord& record = writers.Record();
+        record.frames = totals.frames;
+        record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        std::vector<std::string> written;
+        if (Status s = writers.Finish(*out, written); !s) {
+            return Fail(ExitIOFailure, s.Message());
+        }
+        for (const std::string& name : written) {
+            Say("wrote %s\n", out->Display(name).c_str());
         }
         if (!options.dumpScene.empty()) {
             const Vector2 viewport(static_cast<float>(width), static_cast<float>(height));
@@ -393,6 +515,9 @@ namespace {
         Say("frames %lld, rays %zu, screenshots %d, pickmaps %d, expectations %d passed, %d failed\n",
                     static_cast<long long>(totals.frames), totals.rays, totals.screenshots, totals.pickmaps,
                     totals.expectPassed, totals.expectFailed);
+        if (options.report) {
+            Say("report: %s\n", out->Display(ReportName).c_str());
+        }
         return totals.expectFailed > 0 ? ExitExpectFailed : ExitSuccess;
     }
 }

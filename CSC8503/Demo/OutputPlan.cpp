@@ -29,11 +29,8 @@ namespace {
     }
 }
 
-std::string NCL::CSC8503::CheckScriptPlan(const Script& script) {
+std::string NCL::CSC8503::CheckScriptPlan(const Script& script, const std::vector<RunOutput>& runOutputs) {
     std::string problems;
-    std::map<std::string, const ScriptCommand*> files;    // name -> command writing it
-    std::map<std::string, const ScriptCommand*> folders;  // folder prefix -> first command using it
-    const std::string lock(Rendering::OutputFolder::LockFileName);
     for (const ScriptCommand& c : script.commands) {
         if (c.type == ScriptCommandType::Click && c.hasPoint &&
             (c.point.x >= static_cast<float>(script.windowWidth) || c.point.y >= static_cast<float>(script.windowHeight))) {
@@ -43,31 +40,56 @@ std::string NCL::CSC8503::CheckScriptPlan(const Script& script) {
                         std::to_string(script.windowWidth - 1) + ", y 0 to " + std::to_string(script.windowHeight - 1) +
                         ")\n";
         }
-        if (!IsOutput(c)) continue;
-        const std::string head = Place(script, c) + ": " + What(c) + " name '" + c.name + "' ";
-        for (std::size_t slash = c.name.find('/'); slash != std::string::npos; slash = c.name.find('/', slash + 1)) {
-            const std::string folder = c.name.substr(0, slash);
+    }
+    // Every planned file: the run's own first (named by their option), then the script's (by line).
+    struct Planned {
+        std::string name;
+        std::string head;  // "demo.txt:3:1: screenshot name 'a.png' "
+        std::string who;   // "line 3", "--junit"
+    };
+    std::vector<Planned> planned;
+    for (const RunOutput& r : runOutputs) {
+        planned.push_back({r.name, r.option + ": name '" + r.name + "' ", r.option});
+    }
+    for (const ScriptCommand& c : script.commands) {
+        if (IsOutput(c)) {
+            planned.push_back({c.name, Place(script, c) + ": " + What(c) + " name '" + c.name + "' ",
+                               "line " + std::to_string(c.line)});
+        }
+    }
+    std::map<std::string, const Planned*> files;    // name -> what writes it
+    std::map<std::string, const Planned*> folders;  // folder prefix -> the first that uses it
+    const std::string lock(Rendering::OutputFolder::LockFileName);
+    for (const Planned& p : planned) {
+        if (p.name == EventLogName || p.name == lock) {
+            problems += p.head + "is the " + (p.name == EventLogName ? "event log's name" : "lock file's name") + "\n";
+        }
+        for (std::size_t slash = p.name.find('/'); slash != std::string::npos; slash = p.name.find('/', slash + 1)) {
+            const std::string folder = p.name.substr(0, slash);
             const std::string component = folder.substr(folder.rfind('/') == std::string::npos ? 0 : folder.rfind('/') + 1);
             if (folder == EventLogName || component == lock) {
-                problems += head + "uses '" + folder + "' as a folder, but that is the " +
+                problems += p.head + "uses '" + folder + "' as a folder, but that is the " +
                             (folder == EventLogName ? "event log's name" : "lock file's name") + "\n";
             } else if (const auto f = files.find(folder); f != files.end()) {
-                problems += head + "uses '" + folder + "' as a folder, but line " + std::to_string(f->second->line) +
-                            " writes the file '" + folder + "'\n";
+                problems += p.head + "uses '" + folder + "' as a folder, but " + f->second->who + " writes the file '" +
+                            folder + "'\n";
             }
-            folders.emplace(folder, &c);
+            folders.emplace(folder, &p);
         }
-        if (const auto d = folders.find(c.name); d != folders.end() && d->second != &c) {
-            problems += head + "is a file, but line " + std::to_string(d->second->line) + " writes '" +
-                        d->second->name + "' inside it as a folder\n";
+        if (const auto d = folders.find(p.name); d != folders.end() && d->second != &p) {
+            problems += p.head + "is a file, but " + d->second->who + " writes '" + d->second->name +
+                        "' inside it as a folder\n";
         }
-        files.emplace(c.name, &c);
+        if (const auto f = files.find(p.name); f != files.end()) {
+            problems += p.head + "is also written by " + f->second->who + "\n";
+        }
+        files.emplace(p.name, &p);
     }
     return problems;
 }
 
 std::string NCL::CSC8503::ResolveSceneDump(const std::string& dump, const std::string& outDir, const Script& script,
-                                           SceneDumpTarget& target) {
+                                           SceneDumpTarget& target, const std::vector<RunOutput>& runOutputs) {
     const std::string head = "--dump-scene: '" + dump + "' ";
     const fs::path path(dump);
     const std::string leaf = path.filename().string();
@@ -108,11 +130,22 @@ std::string NCL::CSC8503::ResolveSceneDump(const std::string& dump, const std::s
             return head + "is the run's own " + What(c) + " '" + c.name + "' (" + Place(script, c) + ")";
         }
     }
+    for (const RunOutput& r : runOutputs) {
+        if (ownOutput(r.name)) {
+            return head + "is the run's own " + r.option + " file '" + r.name + "'";
+        }
+    }
     return {};
 }
 
-std::string NCL::CSC8503::CheckFolderPlan(const Script& script, const Rendering::OutputFolder& folder) {
+std::string NCL::CSC8503::CheckFolderPlan(const Script& script, const Rendering::OutputFolder& folder,
+                                          const std::vector<RunOutput>& runOutputs) {
     std::string problems;
+    for (const RunOutput& r : runOutputs) {
+        if (const std::string why = folder.CheckName(r.name); !why.empty()) {
+            problems += r.option + ": name '" + r.name + "' " + why + "\n";
+        }
+    }
     if (const std::string why = folder.CheckName(EventLogName); !why.empty()) {
         problems += folder.Display(EventLogName) + ": the event log " + why + "\n";
     }

@@ -17,12 +17,21 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace NCL::CSC8503 {
     inline constexpr const char* EventLogName = "events.jsonl";
 
-    // Every problem, one "file:line:column: ..." line each ("" when the plan is sound).
-    std::string CheckScriptPlan(const Script& script);
+    // A file the run writes besides the script's screenshots and pickmaps and the event log: the
+    // report, the JUnit file, the video. `option` names it in messages ("--junit").
+    struct RunOutput {
+        std::string name;    // inside --out
+        std::string option;  // "--report", "--junit", "--video"
+    };
+
+    // Every problem, one "file:line:column: ..." line each ("" when the plan is sound). The run's
+    // own outputs take part: none may share a name with another output or use one as a folder.
+    std::string CheckScriptPlan(const Script& script, const std::vector<RunOutput>& runOutputs = {});
 
     struct SceneDumpTarget {
         std::filesystem::path folder;  // the folder the dump is written into
@@ -31,7 +40,8 @@ namespace NCL::CSC8503 {
     };
     // "" and `target` filled when --dump-scene `dump` can be written, else the reason.
     std::string ResolveSceneDump(const std::string& dump, const std::string& outDir, const Script& script,
-                                 SceneDumpTarget& target);
+                                 SceneDumpTarget& target, const std::vector<RunOutput>& runOutputs = {});
 
-    std::string CheckFolderPlan(const Script& script, const Rendering::OutputFolder& folder);
+    std::string CheckFolderPlan(const Script& script, const Rendering::OutputFolder& folder,
+                                const std::vector<RunOutput>& runOutputs = {});
 }

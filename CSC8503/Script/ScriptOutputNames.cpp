@@ -2,7 +2,7 @@
 
 #include "ScriptCommand.h"
 
-std::string NCL::CSC8503::CheckOutputName(std::string_view name) {
+std::string NCL::CSC8503::CheckOutputName(std::string_view name, std::string_view extension) {
     if (name.size() > ScriptLimits::MaxNameBytes) {
         return "is longer than " + std::to_string(ScriptLimits::MaxNameBytes) + " bytes";
     }
@@ -38,13 +38,13 @@ std::string NCL::CSC8503::CheckOutputName(std::string_view name) {
     if (badComponent) {
         return "must not contain empty or '.' path components";
     }
-    if (!name.ends_with(".png")) {
-        return "must end in .png";
+    if (!name.ends_with(extension)) {
+        return "must end in " + std::string(extension);
     }
     const std::size_t lastSlash = name.rfind('/');
     const std::string_view file = lastSlash == std::string_view::npos ? name : name.substr(lastSlash + 1);
-    if (file == ".png") {
-        return "needs a name before .png";
+    if (file == extension) {
+        return "needs a name before " + std::string(extension);
     }
     return {};
 }

@@ -12,8 +12,10 @@ namespace NCL::CSC8503 {
     //   "must not contain empty or '.' path components" - "a//b.png", "./a.png", "a/"
     //   "must end in .png"                             - lower-case extension only
     //   "needs a name before .png"                     - ".png", "shots/.png"
+    // (`extension` is ".png" for screenshots and pickmaps; the demo's --junit and --video names
+    // are checked with theirs.)
     //   "is longer than 255 bytes"
     //   "must not contain control characters"
     // Sub-folders ("shots/a.png") are allowed; the writer creates them.
-    std::string CheckOutputName(std::string_view name);
+    std::string CheckOutputName(std::string_view name, std::string_view extension = ".png");
 }

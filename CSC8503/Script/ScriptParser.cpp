@@ -118,6 +118,7 @@ namespace {
         if (text.starts_with("\xEF\xBB\xBF")) {
             text.remove_prefix(3);
         }
+        result.script.source = std::string(text);
         // A NUL anywhere means a binary file: report where, and do not try to read the rest.
         if (const void* nul = std::memchr(text.data(), '\0', text.size())) {
             const std::size_t at = static_cast<std::size_t>(static_cast<const char*>(nul) - text.data());

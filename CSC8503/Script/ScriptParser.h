@@ -44,6 +44,7 @@ namespace NCL::CSC8503 {
         int windowHeight = 0;
         bool windowFromScript = false;
         std::vector<ScriptCommand> commands;   // in script order, at least one
+        std::string source;           // the text parsed (a byte-order mark removed), for reports
     };
 
     struct ScriptParseOptions {

@@ -1,0 +1,79 @@
+// The demo's --video: tests/report/report-run.txt (640x360, 8 frames) encoded, decoded back.
+#include "ImageReader.h"
+#include "VideoDecode.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#ifdef NCL_DEMO_EXE
+using namespace NCL::Rendering;
+namespace fs = std::filesystem;
+
+namespace VideoDemoTests {
+    // The frames of report-run.txt (ScriptRunner.h's rules): `wait 1` is frame 0 (01-scene.png);
+    // `tap Q` frame 1; the first click frame 2 (02-cube-selected.png); the second click needs the
+    // button up first, frame 3, and is down in frame 4 (03-sphere-selected.png); `wait 3` frames
+    // 5-7. Eight frames.
+    constexpr int RunFrames = 8;
+    const std::pair<const char*, int> Screenshots[] = {
+        {"01-scene.png", 0}, {"02-cube-selected.png", 2}, {"03-sphere-selected.png", 4}};
+
+    // Runs the demo; returns its exit status.
+    int RunDemo(const fs::path& out, const std::string& extraArgs) {
+        const std::string command = std::string("'") + NCL_DEMO_EXE + "' '" + NCL_SOURCE_DIR +
+                                    "/tests/report/report-run.txt' --out '" + out.string() + "' " + extraArgs +
+                                    " >'" + out.string() + ".log' 2>&1";
+        const int status = std::system(command.c_str());
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+
+    class DemoVideo : public ::testing::TestWithParam<const char*> {};
+
+    TEST_P(DemoVideo, EveryFrameAtTheWindowSizeMatchingTheScreenshots) {
+        const std::string ext = GetParam();
+        const fs::path out = fs::path(NCL_TEST_OUTPUT_DIR) / ("demo-video" + ext.substr(1));
+        fs::remove_all(out);
+        ASSERT_EQ(RunDemo(out, "--video run" + ext), 1) << "see " << out.string() << ".log (two expects fail on purpose)";
+        const VideoDecode::Decoded d = VideoDecode::DecodeVideo((out / ("run" + ext)).string());
+        ASSERT_TRUE(d.error.empty()) << d.error;
+        EXPECT_EQ(d.width, 640);
+        EXPECT_EQ(d.height, 360);
+        ASSERT_EQ(static_cast<int>(d.frames.size()), RunFrames);
+        if (ext != ".gif") {
+            // WebM (Matroska) keeps timestamps in milliseconds: 16 or 17 ms a frame reads as 59.94.
+            EXPECT_NEAR(d.fps, 60.0, ext == ".webm" ? 0.1 : 0.01);
+        }
+        // H.264 (CRF 12) and VP9 (CRF 30) in yuv420p: 35 dB, the bound (measured 36.9-38.8
+        // and 35.8-38.0 dB on llvmpipe). GIF's fixed 3-3-2 palette with dithering measures 21.3 dB:
+        // its floor is 20 dB, a check that the frame is the right one, not a quality bound.
+        const double floor = ext == ".gif" ? 20.0 : 35.0;
+        for (const auto& [name, frame] : Screenshots) {
+            Image shot;
+            ASSERT_TRUE(ReadImage(out / name, shot));
+            const double psnr = VideoDecode::Psnr(d.frames[static_cast<std::size_t>(frame)], shot);
+            std::printf("%s: frame %d against %s: PSNR %.2f dB\n", ext.c_str(), frame, name, psnr);
+            EXPECT_GE(psnr, floor) << name << " against video frame " << frame;
+        }
+        // The cube turns green in frame 2: frame 1 must not pass for it (the comparison can fail).
+        Image selected;
+        ASSERT_TRUE(ReadImage(out / "02-cube-selected.png", selected));
+        EXPECT_LT(VideoDecode::Psnr(d.frames[1], selected), VideoDecode::Psnr(d.frames[2], selected));
+    }
+    INSTANTIATE_TEST_SUITE_P(Video, DemoVideo, ::testing::Values(".mp4", ".webm", ".gif"),
+                             [](const auto& info) { return std::string(info.param + 1); });
+
+    TEST(DemoVideo, VideoFpsSetsTheRate) {
+        const fs::path out = fs::path(NCL_TEST_OUTPUT_DIR) / "demo-video-fps";
+        fs::remove_all(out);
+        ASSERT_EQ(RunDemo(out, "--video run.mp4 --video-fps 24"), 1);
+        const VideoDecode::Decoded d = VideoDecode::DecodeVideo((out / "run.mp4").string());
+        ASSERT_TRUE(d.error.empty()) << d.error;
+        EXPECT_NEAR(d.fps, 24.0, 0.01);
+        EXPECT_EQ(static_cast<int>(d.frames.size()), RunFrames);
+    }
+}
+#endif
