@@ -24,6 +24,13 @@ Status OGLRenderer::ReadPixels(Image& out) {
     return CheckGL("OGLRenderer::ReadPixels");
 }
 
+Status OGLRenderer::ReadResolvedPixels(Image& out) {
+    if (Status s = frameBuffer.ReadResolved(out); !s) {
+        return s;
+    }
+    return CheckGL("OGLRenderer::ReadResolvedPixels");
+}
+
 void OGLRenderer::BeginFrame(float red, float green, float blue, float alpha) {
     frameBuffer.Bind();
     gl.glClearColor(red, green, blue, alpha);

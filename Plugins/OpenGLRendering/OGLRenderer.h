@@ -24,6 +24,10 @@ namespace NCL::Rendering {
 
         // The last frame drawn (resolved when multisampled), row 0 at the top.
         Status ReadPixels(Image& out);
+        // ReadPixels in its two steps, for timing each: the MSAA resolve (nothing when
+        // single-sampled), then the readback of what was resolved.
+        void ResolveFrame() { frameBuffer.Resolve(); }
+        Status ReadResolvedPixels(Image& out);
 
     protected:
         // `context` must be current and outlive the renderer. Nothing is created until InitFrame.

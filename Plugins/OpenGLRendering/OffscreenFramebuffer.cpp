@@ -111,10 +111,34 @@ namespace NCL::Rendering {
         if (!framebuffer) {
             return Status::Error("framebuffer read before Create");
         }
-        if (samples > 1) {
+        Resolve();
+        return ReadResolved(out);
+    }
+
+    void OffscreenFramebuffer::Resolve() const {
+        if (samples > 1 && framebuffer) {
             gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer);
             gl.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
             gl.glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+            gl.glBindFramebuffer(GL_FRAMEBUFFER, DrawFramebuffer());
+        }
+    }
+
+    bool OffscreenFramebuffer::CopyTo(const OffscreenFramebuffer& to) const {
+        if (!framebuffer || !to.framebuffer || to.width != width || to.height != height || to.samples != samples) {
+            return false;
+        }
+        gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, DrawFramebuffer());
+        gl.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to.DrawFramebuffer());
+        gl.glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
+                             GL_NEAREST);
+        gl.glBindFramebuffer(GL_FRAMEBUFFER, DrawFramebuffer());
+        return true;
+    }
+
+    Status OffscreenFramebuffer::ReadResolved(Image& out) const {
+        if (!framebuffer) {
+            return Status::Error("framebuffer read before Create");
         }
         gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
         gl.glReadBuffer(GL_COLOR_ATTACHMENT0);

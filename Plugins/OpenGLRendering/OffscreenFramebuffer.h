@@ -28,7 +28,17 @@ namespace NCL::Rendering {
 
         // Resolves (when multisampled), reads RGBA8 and flips rows so that row 0 is the top of
         // the picture. Leaves GL_FRAMEBUFFER bound to the draw framebuffer and pack alignment 1.
+        // Read is Resolve then ReadResolved; the two apart let a benchmark time each.
         Status Read(Image& out) const;
+        // Multisampled: blits the samples into the single-sampled colour texture (a no-op when
+        // samples == 1). Leaves GL_FRAMEBUFFER bound to the draw framebuffer.
+        void Resolve() const;
+        // Reads the single-sampled colour as it stands (after Resolve when multisampled).
+        Status ReadResolved(Image& out) const;
+        // Copies colour and depth, every sample, into `to`, which must have the same size and
+        // sample count (false otherwise, nothing copied). A same-format copy, so the pixels and
+        // depths are exact. Leaves GL_FRAMEBUFFER bound to this draw framebuffer.
+        bool CopyTo(const OffscreenFramebuffer& to) const;
 
         int Width() const { return width; }
         int Height() const { return height; }
