@@ -57,7 +57,7 @@ GameTechRenderer::GameTechRenderer(HeadlessContext& context, const GameTechRende
     : OGLRenderer(context, options.width, options.height, options.samples), options(options), pickBuffer(gl),
       sceneShader(gl),
       shadowShader(gl), pickShader(gl), lineShader(gl), overlayShader(gl), cubeMesh(gl), sphereMesh(gl),
-      checkerboard(gl), lineStream(gl), overlayStream(gl) {}
+      checkerboard(gl), lineStream(gl), overlayStream(gl), sceneCopy(gl) {}
 
 GameTechRenderer::~GameTechRenderer() {
     if (shadowFBO) gl.glDeleteFramebuffers(1, &shadowFBO);
@@ -115,6 +115,8 @@ Status GameTechRenderer::Init() {
 }
 
 Status GameTechRenderer::OnResize(int width, int height) {
+    ForgetFrame();
+    frameOverlay.Clear();
     return pickBuffer.Create(width, height, 1);
 }
 
@@ -225,6 +227,7 @@ void GameTechRenderer::FitLight(const std::vector<DrawItem>& items) {
 }
 
 void GameTechRenderer::DrawShadowMap(const std::vector<DrawItem>& items) {
+    ++shadowPasses;
     gl.glBindFramebuffer(GL_FRAMEBUFFER, shadowFBO);
     gl.glViewport(0, 0, options.shadowMapSize, options.shadowMapSize);
     gl.glEnable(GL_DEPTH_TEST);
@@ -294,17 +297,20 @@ void GameTechRenderer::DrawScene(const std::vector<DrawItem>& items, const Matri
     gl.glBindTexture(GL_TEXTURE_2D, 0);
 }
 
-void GameTechRenderer::DrawDebugLines(const Matrix4& viewProj) {
+void GameTechRenderer::BuildDebugLines() {
     const auto& lines = Debug::GetDebugLines();
-    if (lines.empty()) {
-        return;
-    }
     lineVertices.clear();
     lineVertices.reserve(lines.size() * 14);
     for (const Debug::DebugLineEntry& l : lines) {
         const Vector4& c = l.colour;
         lineVertices.insert(lineVertices.end(), {l.start.x, l.start.y, l.start.z, c.x, c.y, c.z, c.w,
                                                  l.end.x, l.end.y, l.end.z, c.x, c.y, c.z, c.w});
+    }
+}
+
+void GameTechRenderer::DrawDebugLines(const Matrix4& viewProj) {
+    if (lineVertices.empty()) {
+        return;
     }
     gl.glEnable(GL_DEPTH_TEST);
     gl.glDepthFunc(GL_LEQUAL);
@@ -320,7 +326,7 @@ void GameTechRenderer::DrawDebugLines(const Matrix4& viewProj) {
     gl.glDepthMask(GL_TRUE);
 }
 
-void GameTechRenderer::DrawOverlay(const RenderFrameOptions& frame) {
+void GameTechRenderer::BuildOverlay(const RenderFrameOptions& frame) {
     overlayVertices.clear();
     if (frame.debugText) {
         const float scale = Overlay::TextScale(Height());
@@ -332,6 +338,9 @@ void GameTechRenderer::DrawOverlay(const RenderFrameOptions& frame) {
     if (frame.cursor) {
         Overlay::AppendCursor(overlayVertices, *frame.cursor, std::max(1.0f, static_cast<float>(Height()) / 720.0f * 1.5f));
     }
+}
+
+void GameTechRenderer::DrawOverlay() {
     if (overlayVertices.empty()) {
         return;
     }
@@ -347,26 +356,102 @@ void GameTechRenderer::DrawOverlay(const RenderFrameOptions& frame) {
     gl.glDisable(GL_BLEND);
 }
 
+void GameTechRenderer::DrawWorld(const std::vector<DrawItem>& items, const RenderInputs& scene, const Matrix4& viewProj,
+                                 const Vector3& cameraPos) {
+    if (scene == frameScene && frameBare) {
+        frameBuffer.Bind();
+        return;
+    }
+    if (scene == copyScene && sceneCopy.CopyTo(frameBuffer)) {
+        frameBuffer.Bind();
+        frameScene = scene;
+        frameBare = true;
+        return;
+    }
+    RenderInputs shadow;
+    shadow.Add(lightViewProj);
+    for (const DrawItem& item : items) {
+        shadow.Add(item.mesh);
+        shadow.Add(item.model);
+    }
+    if (shadow != shadowDrawn) {
+        DrawShadowMap(items);
+        shadowDrawn = std::move(shadow);
+    }
+    const Vector4& sky = options.skyColour;
+    BeginFrame(sky.x, sky.y, sky.z, 1.0f);
+    DrawScene(items, viewProj, cameraPos);
+    ++scenePasses;
+    frameScene = scene;
+    frameBare = true;
+}
+
 Status GameTechRenderer::Render(const GameWorld& world, const RenderFrameOptions& frame) {
     const std::vector<DrawItem> items = CollectDrawItems(world);
     const Camera& camera = world.GetMainCamera();
     const float aspect = static_cast<float>(Width()) / static_cast<float>(Height());
     const Matrix4 viewProj = camera.BuildProjectionMatrix(aspect) * camera.BuildViewMatrix();
+    FitLight(items);
+
+    // Everything DrawScene reads that varies (the options are fixed at Create).
+    RenderInputs scene;
+    scene.Add(viewProj);
+    scene.Add(camera.GetPosition());
+    scene.Add(lightViewProj);
+    for (const DrawItem& item : items) {
+        scene.Add(item.mesh);
+        scene.Add(item.model);
+        scene.Add(item.object->GetColour());
+        scene.Add(item.object->GetLayer() == options.floorLayer);
+    }
+    lineVertices.clear();
+    if (frame.debugLines) {
+        BuildDebugLines();
+    }
+    BuildOverlay(frame);
+    RenderInputs overlay;
+    overlay.AddAll(lineVertices);
+    overlay.AddAll(overlayVertices);
+    if (scene == frameScene && overlay == frameOverlay) {
+        return CheckGL("GameTechRenderer::Render");  // the frame holds this picture already
+    }
 
     gl.glDisable(GL_DITHER);
     gl.glDisable(GL_SCISSOR_TEST);
-    FitLight(items);
-    DrawShadowMap(items);
+    DrawWorld(items, scene, viewProj, camera.GetPosition());
+    if (!lineVertices.empty() || !overlayVertices.empty()) {
+        if (copyScene != scene) {  // keep the bare picture, for a later frame with other overlays
+            if (sceneCopy.Width() != Width() || sceneCopy.Height() != Height() || sceneCopy.Samples() != Samples()) {
+                (void)sceneCopy.Create(Width(), Height(), Samples());  // on failure CopyTo refuses: no copy
+            }
+            if (frameBuffer.CopyTo(sceneCopy)) {
+                copyScene = scene;
+            } else {
+                copyScene.Clear();
+            }
+            frameBuffer.Bind();
+        }
+        DrawDebugLines(viewProj);
+        DrawOverlay();
+        frameBare = false;
+    }
+    frameOverlay = std::move(overlay);
+    gl.glUseProgram(0);
+    Status s = CheckGL("GameTechRenderer::Render");
+    if (!s) {
+        ForgetFrame();  // what the buffers hold is unknown
+        frameOverlay.Clear();
+    }
+    return s;
+}
 
+Status GameTechRenderer::RenderEmptyFrame() {
+    frameScene.Clear();
+    frameOverlay.Clear();
+    frameBare = false;
     const Vector4& sky = options.skyColour;
     BeginFrame(sky.x, sky.y, sky.z, 1.0f);
-    DrawScene(items, viewProj, camera.GetPosition());
-    if (frame.debugLines) {
-        DrawDebugLines(viewProj);
-    }
-    DrawOverlay(frame);
-    gl.glUseProgram(0);
-    return CheckGL("GameTechRenderer::Render");
+    return CheckGL("GameTechRenderer::RenderEmptyFrame");
 }
 
 std::array<std::uint8_t, 3> GameTechRenderer::EncodePickID(int worldID) {

@@ -44,6 +44,7 @@
 #include "OGLMesh.h"
 #include "OGLShader.h"
 #include "OGLTexture.h"
+#include "RenderInputs.h"
 #include "Status.h"
 
 namespace NCL::CSC8503 {
@@ -88,6 +89,10 @@ namespace NCL::CSC8503 {
         Rendering::Status Render(const GameWorld& world, const RenderFrameOptions& frame = {});
         // ReadPixels (OGLRenderer) gives the last Render's picture, resolved, row 0 at the top.
 
+        // The floor of what a frame costs: clears the frame to the sky colour and draws nothing
+        // (the next Render draws its picture afresh).
+        Rendering::Status RenderEmptyFrame();
+
         // The same view with every object in a flat colour encoding worldID + 1 (EncodePickID),
         // 0 for the background: no lighting, MSAA, debug, text or cursor. Leaves the picture of
         // the last Render untouched.
@@ -101,6 +106,27 @@ namespace NCL::CSC8503 {
 
         // The light's view-projection of the last Render (for tests and tools).
         const Maths::Matrix4& LightViewProjection() const { return lightViewProj; }
+
+        // Passes are skipped when their inputs equal those of what they last drew (RenderInputs.h:
+        // bit for bit, so a skipped pass leaves the same pixels a redraw would give):
+        //  - the shadow map: the light's view-projection and, per drawn object in order, its mesh
+        //    and model matrix;
+        //  - the world's picture: those, the camera's view-projection and position, and each
+        //    object's colour and floor flag. While they hold, the frame keeps the picture (or
+        //    takes it back from a copy made before debug lines, text and cursor were drawn on it);
+        //  - the debug lines, text and cursor: their vertices, drawn again only when they or the
+        //    picture under them changed.
+        // Counters of the passes drawn since Create (for tests and the benchmark).
+        int ShadowPassesDrawn() const { return shadowPasses; }
+        int ScenePassesDrawn() const { return scenePasses; }
+        // Forget what was drawn, so that the next Render redraws the shadow map, or the shadow
+        // map and the world's picture (the benchmark's "something moved" frames).
+        void ForgetShadowMap() { shadowDrawn.Clear(); }
+        void ForgetFrame() {
+            ForgetShadowMap();
+            frameScene.Clear();
+            copyScene.Clear();
+        }
 
     private:
         GameTechRenderer(Rendering::HeadlessContext& context, const GameTechRendererOptions& options);
@@ -118,9 +144,15 @@ namespace NCL::CSC8503 {
         const Rendering::OGLMesh* TriangleMeshDrawing(const std::shared_ptr<const TriangleMesh>& mesh);
         void FitLight(const std::vector<DrawItem>& items);
         void DrawShadowMap(const std::vector<DrawItem>& items);
+        // The world's picture in the frame: from the copy, else drawn (shadow map as needed).
+        void DrawWorld(const std::vector<DrawItem>& items, const RenderInputs& scene, const Maths::Matrix4& viewProj,
+                       const Maths::Vector3& cameraPos);
         void DrawScene(const std::vector<DrawItem>& items, const Maths::Matrix4& viewProj, const Maths::Vector3& cameraPos);
+        // Fill lineVertices and overlayVertices; Draw* draw what they hold.
+        void BuildDebugLines();
+        void BuildOverlay(const RenderFrameOptions& frame);
         void DrawDebugLines(const Maths::Matrix4& viewProj);
-        void DrawOverlay(const RenderFrameOptions& frame);
+        void DrawOverlay();
         Rendering::Status OnResize(int width, int height) override;
 
         GameTechRendererOptions options;  // width and height as created; Width()/Height() track resizes
@@ -148,5 +180,15 @@ namespace NCL::CSC8503 {
         std::vector<float> overlayVertices;
 
         Maths::Matrix4 lightViewProj;
+        // What the shadow map, the frame's world picture (under frameOverlay's lines, text and
+        // cursor) and sceneCopy were drawn from; empty when unknown.
+        RenderInputs shadowDrawn;
+        RenderInputs frameScene;
+        RenderInputs frameOverlay;
+        RenderInputs copyScene;
+        bool frameBare = false;  // no lines, text or cursor drawn over the frame's world picture
+        Rendering::OffscreenFramebuffer sceneCopy;  // the world's picture without overlays, made on need
+        int shadowPasses = 0;
+        int scenePasses = 0;
     };
 }
