@@ -24,7 +24,9 @@ set(NCL_ROBUSTNESS_CASES
     DuplicateName FolderAtOutputName PathTooLong
     StdoutClosedReader StdoutFull FileSizeLimit EventLogSizeLimit ConcurrentRuns OutRemovedMidRun
     StaleTemporaries SigTerm SigInt
-    OutEmpty MsaaNotAllowed EmptyScriptArgument OutDanglingSymlink ClickAtWidth ExpectQuotesBoth NoShaderCache FramebufferTooBig)
+    OutEmpty MsaaNotAllowed EmptyScriptArgument OutDanglingSymlink ClickAtWidth ExpectQuotesBoth NoShaderCache FramebufferTooBig
+    VideoUnknownExtension VideoHugeWindow VideoOddSize VideoNoEncoder VideoUnwritable VideoSizeLimit JUnitBadName
+    ReportOwnOutput ReportAfterFailedExpect VideoStoppedBySignal ProgressOnTerminal)
 foreach(case ${NCL_ROBUSTNESS_CASES})
     add_test(NAME Robustness.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_cases.sh ${case})
     set_tests_properties(Robustness.${case} PROPERTIES
