@@ -22,13 +22,14 @@ namespace NCL::CSC8503 {
             const auto* p = reinterpret_cast<const unsigned char*>(&value);
             bytes.insert(bytes.end(), p, p + sizeof(T));
         }
-        // The count, then every element.
+        // The count, then every element (their bytes in one append).
         template <typename T>
         void AddAll(const std::vector<T>& values) {
+            static_assert(std::has_unique_object_representations_v<T> || IsFloatAggregate<T>(),
+                          "RenderInputs::AddAll: a type whose bytes are all value bytes");
             Add(values.size());
-            for (const T& v : values) {
-                Add(v);
-            }
+            const auto* p = reinterpret_cast<const unsigned char*>(values.data());
+            bytes.insert(bytes.end(), p, p + values.size() * sizeof(T));
         }
         void Clear() { bytes.clear(); }
         bool Empty() const { return bytes.empty(); }
