@@ -26,6 +26,10 @@ packages=(
     libcli11-dev nlohmann-json3-dev libtinyobjloader-dev
     clang libclang-rt-14-dev   # .ci/run: the libFuzzer targets (preset "fuzz")
     libbullet-dev libembree-dev   # tests/bench: raycast-bench compares with Bullet 3 and Embree 3
+    libavformat-dev libavcodec-dev libswscale-dev libavutil-dev   # --video (Plugins/Video), FFmpeg
+    libpugixml-dev   # --junit (CSC8503/Demo/JUnitReport.cpp)
+    libxml2-utils    # xmllint: tests/junit/check_junit.py validates JUnit XML against junit.xsd
+    chromium         # tests/report/check_report.py opens --report's page headless (CTest: Report.*)
 )
 missing=()
 for p in "${packages[@]}"; do
