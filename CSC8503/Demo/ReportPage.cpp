@@ -79,7 +79,7 @@ figure img{display:block;width:100%;height:auto;image-rendering:auto}figcaption{
 .click{position:absolute;width:14px;height:14px;margin:-7px 0 0 -7px;border:2px solid #ff0;border-radius:50%;box-shadow:0 0 0 2px #000}
 .compare{display:grid;grid-template-columns:repeat(auto-fit,minmax(200px,1fr));gap:8px;margin:6px 0}.compare img{width:100%}
 .slider{position:relative;max-width:640px}.slider img{display:block;width:100%}.slider .top{position:absolute;inset:0;clip-path:inset(0 50% 0 0)}
-.slider input{width:100%}video{max-width:100%}th.sortable{cursor:pointer}th.sortable:after{content:" \2195";color:var(--soft)}
+.slider input{width:100%}video{width:640px;max-width:100%;height:auto;background:#000}th.sortable{cursor:pointer}th.sortable:after{content:" \2195";color:var(--soft)}
 @media (max-width:600px){body{font-size:14px}.strip{grid-template-columns:1fr 1fr}th,td{padding:3px 4px}}
 )";
 
@@ -114,7 +114,15 @@ document.body.dataset.overflowX=document.documentElement.scrollWidth>window.inne
         h += "</div><p>Backend: <code>" + Escape(run.backend) + "</code>, MSAA " + std::to_string(run.msaa) +
              ", started " + Escape(run.timestamp) + ".</p>";
         if (!run.video.empty()) {
-            h += "<p><video id=\"video\" controls muted playsinline preload=\"metadata\" src=\"" + Url(run.video) +
+            std::string poster;
+            for (const RecordedCapture& c : run.captures) {
+                if (!c.pickmap) {
+                    poster = " poster=\"" + Url(c.name) + "\"";
+                    break;
+                }
+            }
+            h += "<p><video id=\"video\" controls muted playsinline preload=\"metadata\"" + poster + " width=\"" +
+                 std::to_string(run.width) + "\" height=\"" + std::to_string(run.height) + "\" src=\"" + Url(run.video) +
                  "\"></video><br><a href=\"" + Url(run.video) + "\">" + Escape(run.video) + "</a></p>";
         }
         h += "</section>";
@@ -230,13 +238,14 @@ std::string NCL::CSC8503::ReportHtml(const RunRecord& run) {
          Escape(title) + ": csc8503-demo report</title><style>" + Style + "</style></head><body>";
     h += "<header><h1>" + Escape(title) + " <span class=\"" + (run.Failed() > 0 ? "fail" : "pass") + "\">" +
          (run.Failed() > 0 ? "failed" : "passed") + "</span></h1><nav><a href=\"#summary\">summary</a> &middot; "
-         "<a href=\"#script\">script</a> &middot; <a href=\"#timeline\">frames</a> &middot; <a href=\"#pictures\">"
-         "pictures</a> &middot; <a href=\"#expectations\">expectations</a> &middot; <a href=\"#rays\">rays</a></nav></header>";
+         "<a href=\"#pictures\">pictures</a> &middot; <a href=\"#expectations\">expectations</a> &middot; "
+         "<a href=\"#script\">script</a> &middot; <a href=\"#timeline\">frames</a> &middot; <a href=\"#rays\">rays</a>"
+         "</nav></header>";
     Summary(h, run);
-    ScriptListing(h, run);
-    Timeline(h, run);
     FilmStrip(h, run);
     Expectations(h, run);
+    ScriptListing(h, run);
+    Timeline(h, run);
     Rays(h, run);
     h += std::string("<script>") + Script + "</script></body></html>\n";
     return h;
