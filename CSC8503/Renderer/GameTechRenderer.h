@@ -113,7 +113,8 @@ namespace NCL::CSC8503 {
         //    and model matrix;
         //  - the world's picture: those, the camera's view-projection and position, and each
         //    object's colour and floor flag. While they hold, the frame keeps the picture (or
-        //    takes it back from a copy made before debug lines, text and cursor were drawn on it);
+        //    takes it back from a copy made before debug lines, text and cursor were drawn on it:
+        //    a second frame's memory, colour and depth at the frame's samples, made on first need);
         //  - the debug lines, text and cursor: their vertices, drawn again only when they or the
         //    picture under them changed.
         // Counters of the passes drawn since Create (for tests and the benchmark).
