@@ -1,7 +1,10 @@
 // The demo: runs TutorialGame on a script of input, headless, and writes what it sees.
 //   csc8503-demo [SCRIPT] [--out DIR] [--gl auto|egl-device|egl-surfaceless|osmesa] [--size WxH]
 //                [--dump-scene FILE] [--assets DIR] [--msaa 1|4] [--no-shader-cache]
-// Per screenshot it prints the file written; at the end a summary line. Exit codes: DemoOptions.h.
+//                [--scene FILE.json] [--update-goldens] [--report] [--junit NAME.xml]
+//                [--video NAME.mp4|.webm|.gif] [--video-fps N] [--video-encoder NAME]
+// Per screenshot it prints the file written; at the end a summary line (and, with --report,
+// the report's path). Exit codes: DemoOptions.h.
 #include "DemoOptions.h"
 #include "DemoRun.h"
 
