@@ -15,7 +15,7 @@ using namespace NCL::CSC8503;
 int NCL::CSC8503::ParseDemoOptions(int argc, char** argv, DemoOptions& out) {
     CLI::App app{"Runs the CSC8503 raycasting demo on a script of input and writes PNGs and an event log."};
     app.footer("Exit codes: 0 success; 1 an expect line failed; 2 bad usage or bad script; "
-               "3 no GL backend or assets missing/broken; 4 an output could not be written (or the output "
+               "3 no GL backend, assets missing/broken or no video encoder; 4 an output could not be written (or the output "
                "folder is in use by another run); 130/143 stopped by SIGINT/SIGTERM after a frame.\n"
                "Environment: NCL_GL replaces --gl auto (the MUJOCO_GL convention).");
     std::string size;
