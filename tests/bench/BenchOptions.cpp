@@ -23,9 +23,11 @@ namespace {
             "  --bullet-gjk        Bullet's GJK ray/convex cast instead of its default sub-simplex one\n"
             "  --seed N            scene and ray seed\n"
             "  --mismatches K      print the first K disagreeing rays of each pair (to stderr)\n"
-            "  --skip LIST         leave engines out: exhaustive, batch, bullet, embree (comma separated)\n"
+            "  --skip LIST         leave engines out: exhaustive, batch, bullet, embree (triangles),\n"
+            "                      embree-user (user geometry, every row) (comma separated)\n"
             "  --quick             smoke run: 1k objects, 2k rays, 160x90 camera, one pass; exit status 1\n"
-            "                      when ours differs from the exhaustive loop at all, from Embree other than\n"
+            "                      when ours differs from the exhaustive loop or Embree's user geometry at all\n"
+            "                      (object or distance bits), from Embree's triangles other than\n"
             "                      by near ties, grazing and edge rays, or from Bullet on more than 0.5%\n"
             "                      of the rays without such a reason");
     }
@@ -87,7 +89,8 @@ std::optional<Options> RaycastBench::ParseOptions(int argc, char** argv) {
                 std::stringstream list(value(i));
                 for (std::string item; std::getline(list, item, ',');) {
                     bool* flag = item == "exhaustive" ? &o.skipExhaustive : item == "batch" ? &o.skipBatch
-                               : item == "bullet" ? &o.skipBullet : item == "embree" ? &o.skipEmbree : nullptr;
+                               : item == "bullet" ? &o.skipBullet : item == "embree" ? &o.skipEmbree
+                               : item == "embree-user" ? &o.skipEmbreeUser : nullptr;
                     if (!flag) {
                         std::fprintf(stderr, "raycast-bench: --skip: unknown engine '%s'\n", item.c_str());
                         return std::nullopt;

@@ -22,6 +22,7 @@ add_executable(raycast-bench
     OursEngine.cpp
     BulletEngine.cpp
     EmbreeEngine.cpp
+    EmbreeUserEngine.cpp
 )
 target_link_libraries(raycast-bench PRIVATE CSC8503Common ncl_warnings embree)
 # Bullet's headers are not warning-clean: include them as system headers.

@@ -64,6 +64,22 @@ namespace RaycastBench {
     std::string BulletVersion();
 
     enum class EmbreeQuality { Medium, High };
+    // Boxes as 12 triangles, spheres as point spheres, rtcIntersect1 (EmbreeEngine.cpp).
     std::unique_ptr<Engine> MakeEmbreeEngine(EmbreeQuality quality);
     std::string EmbreeVersion();
+
+    // Embree with one RTC_GEOMETRY_TYPE_USER geometry, one primitive per object, whose intersect
+    // callback calls our tier-1 shape tests (RayPrimitives.h) with our tie rule, so its answers
+    // are meant to be bit-identical to GameWorld's (EmbreeUserEngine.cpp). Cast goes through
+    // rtcIntersect1 per ray, or rtcIntersect8/16 on K consecutive rays of the span.
+    enum class EmbreeCast { Single, Packet8, Packet16 };
+    class EmbreeUserEngine : public Engine {
+    public:
+        virtual void SetCast(EmbreeCast c) = 0;
+        // Whether the Embree library has native K-wide packet kernels for this CPU (after Build).
+        virtual bool NativePackets(int width) const = 0;
+    };
+    std::unique_ptr<EmbreeUserEngine> MakeEmbreeUserEngine(EmbreeQuality quality);
+    // AVX-512F on this CPU (__builtin_cpu_supports): the condition for timing 16-ray packets.
+    bool CpuHasAvx512();
 }

@@ -27,9 +27,24 @@ namespace {
 
     // ---- What is run --------------------------------------------------------------------------
 
-    enum EngineId { Exhaustive, Ours, Batch1, Batch2, Bullet, Embree, EngineCount };
-    const char* const engineNames[EngineCount] = {"exhaustive loop", "ours RaycastClosest", "ours batch, 1 thread",
-                                                  "ours batch, 2 threads", "Bullet", "Embree"};
+    // Embree: today's triangles + point spheres row, then the user-geometry engine (one analytic
+    // primitive per object) at medium and high quality, per ray and in 8- and 16-ray packets.
+    enum EngineId {
+        Exhaustive, Ours, Batch1, Batch2, Bullet, Embree,
+        UserMedium, UserHigh, UserMedium8, UserHigh8, UserMedium16, UserHigh16, EngineCount
+    };
+    const char* const engineNames[EngineCount] = {
+        "exhaustive loop", "ours RaycastClosest", "ours batch, 1 thread", "ours batch, 2 threads", "Bullet",
+        "Embree triangles + point spheres, rtcIntersect1",
+        "Embree user geometry, medium, rtcIntersect1", "Embree user geometry, high, rtcIntersect1",
+        "Embree user geometry, medium, rtcIntersect8", "Embree user geometry, high, rtcIntersect8",
+        "Embree user geometry, medium, rtcIntersect16", "Embree user geometry, high, rtcIntersect16"};
+    bool IsUser(int e) { return e >= UserMedium; }
+    // The engine object a row runs on: the packet rows share the rtcIntersect1 row's scene.
+    int BuildOf(int e) { return IsUser(e) ? UserMedium + (e - UserMedium) % 2 : e; }
+    EmbreeCast CastOf(int e) {
+        return e >= UserMedium16 ? EmbreeCast::Packet16 : e >= UserMedium8 ? EmbreeCast::Packet8 : EmbreeCast::Single;
+    }
 
     // Ray counts by engine and scene size: every ray, except for the exhaustive loop (small scenes
     // only, a prefix of the incoherent rays and every k-th camera row) and Bullet at 1M.
@@ -171,18 +186,27 @@ namespace {
         return "unknown CPU";
     }
 
+    constexpr int PairCount = 12;
+
     struct SizeResult {
         std::size_t n = 0;
         EngineRun runs[EngineCount];
-        Agreement agree[6][2];  // pairs below, by ray set
+        Agreement agree[PairCount][2];  // pairs below, by ray set
         std::size_t insideRays[2] = {0, 0};
         std::vector<char> inside[2];  // per ray: its origin is inside an object
         std::size_t rayCount[2] = {0, 0};
     };
-    const char* const pairNames[6] = {"ours vs exhaustive loop", "ours vs Bullet", "ours vs Embree",
-                                      "Bullet vs Embree", "batch 1 thread vs ours", "batch 2 threads vs ours"};
-    const EngineId pairs[6][2] = {{Ours, Exhaustive}, {Ours, Bullet}, {Ours, Embree},
-                                  {Bullet, Embree}, {Batch1, Ours}, {Batch2, Ours}};
+    const char* const pairNames[PairCount] = {"ours vs exhaustive loop", "ours vs Bullet", "ours vs Embree triangles",
+                                              "Bullet vs Embree triangles", "batch 1 thread vs ours", "batch 2 threads vs ours",
+                                              "ours vs Embree user, medium", "ours vs Embree user, high",
+                                              "ours vs Embree user, medium, 8-ray packets", "ours vs Embree user, high, 8-ray packets",
+                                              "ours vs Embree user, medium, 16-ray packets", "ours vs Embree user, high, 16-ray packets"};
+    const EngineId pairs[PairCount][2] = {{Ours, Exhaustive}, {Ours, Bullet}, {Ours, Embree},
+                                          {Bullet, Embree}, {Batch1, Ours}, {Batch2, Ours},
+                                          {Ours, UserMedium}, {Ours, UserHigh}, {Ours, UserMedium8},
+                                          {Ours, UserHigh8}, {Ours, UserMedium16}, {Ours, UserHigh16}};
+    // Pairs that must agree exactly: same object and bit-equal distance on every ray.
+    bool MustBeIdentical(int p) { return p == 0 || p >= 4; }
 
     void PrintSize(const SizeResult& r) {
         const std::size_t spheres = (r.n + 2) / 3, aabbs = (r.n + 1) / 3, obbs = r.n / 3;
@@ -192,7 +216,7 @@ namespace {
         std::printf("|---|--:|--:|--:|--:|--:|\n");
         for (int e = 0; e < EngineCount; ++e) {
             const EngineRun& run = r.runs[e];
-            const bool buildRow = e == Ours || e == Bullet || e == Embree;
+            const bool buildRow = e == Ours || e == Bullet || e == Embree || e == UserMedium || e == UserHigh;
             const double n = static_cast<double>(r.n);
             std::printf("| %s | %s | %s | %s | %s | %s |\n", engineNames[e],
                         buildRow && run.available ? Fixed(run.build.buildMs, 1).c_str() : "",
@@ -205,6 +229,13 @@ namespace {
                     "Embree %s incoherent, %s coherent.\n",
                     Ratio(o[0], r.runs[Bullet].timing[0]).c_str(), Ratio(o[1], r.runs[Bullet].timing[1]).c_str(),
                     Ratio(o[0], r.runs[Embree].timing[0]).c_str(), Ratio(o[1], r.runs[Embree].timing[1]).c_str());
+        std::printf("Ours / Embree user geometry (times faster): medium %s incoherent, %s camera (rtcIntersect1), %s "
+                    "camera (rtcIntersect8), %s camera (rtcIntersect16); high %s incoherent, %s camera (rtcIntersect1), %s "
+                    "camera (rtcIntersect8), %s camera (rtcIntersect16).\n",
+                    Ratio(o[0], r.runs[UserMedium].timing[0]).c_str(), Ratio(o[1], r.runs[UserMedium].timing[1]).c_str(),
+                    Ratio(o[1], r.runs[UserMedium8].timing[1]).c_str(), Ratio(o[1], r.runs[UserMedium16].timing[1]).c_str(),
+                    Ratio(o[0], r.runs[UserHigh].timing[0]).c_str(), Ratio(o[1], r.runs[UserHigh].timing[1]).c_str(),
+                    Ratio(o[1], r.runs[UserHigh8].timing[1]).c_str(), Ratio(o[1], r.runs[UserHigh16].timing[1]).c_str());
         const BuildStats& ob = r.runs[Ours].build;
         std::printf("Index bytes: ours %s%s; Bullet %s; Embree %s.\n", ob.accelSource.c_str(),
                     ob.reportedBytes >= 0 ? (" (the structure itself reports " +
@@ -223,7 +254,7 @@ namespace {
                     Thousands(r.insideRays[0]).c_str(), Thousands(r.rayCount[0]).c_str(),
                     Thousands(r.insideRays[1]).c_str(), Thousands(r.rayCount[1]).c_str());
         std::printf("| pair | incoherent | coherent |\n|---|--:|--:|\n");
-        for (int p = 0; p < 6; ++p) {
+        for (int p = 0; p < PairCount; ++p) {
             if (!r.runs[pairs[p][0]].timing[0].run || !r.runs[pairs[p][1]].timing[0].run) {
                 continue;
             }
@@ -237,7 +268,7 @@ namespace {
                                 Thousands(g.nearOrigin) + " near origin, " +
                                 Thousands(g.Unexplained()) + " unexplained)";
                 }
-                if (p == 0 || p >= 4) {
+                if (MustBeIdentical(p)) {
                     cells[s] += "; identical distance " + Fixed(g.compared ? 100.0 * static_cast<double>(g.identical) / static_cast<double>(g.compared) : 0.0, 3) + "%";
                 }
             }
@@ -277,8 +308,12 @@ namespace {
         std::printf("\n## Summary (one thread; ns per ray; ratio = how many times ours' throughput)\n\n");
         std::printf("| objects | ours incoh. | Bullet incoh. | Embree incoh. | ours/Bullet | ours/Embree "
                     "| ours coh. | Bullet coh. | Embree coh. | ours/Bullet | ours/Embree | build ms ours / Bullet / Embree "
-                    "| index B/object ours / Bullet / Embree | batch incoh. 1 / 2 threads |\n");
-        std::printf("|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n");
+                    "| index B/object ours / Bullet / Embree | batch incoh. 1 / 2 threads "
+                    "| Embree user incoh. medium / high | ours/Embree user incoh. medium / high "
+                    "| Embree user coh. rtcIntersect1 medium / high | Embree user coh. rtcIntersect8 medium / high "
+                    "| Embree user coh. rtcIntersect16 medium / high | ours/Embree user coh., fastest Embree user row "
+                    "| build ms Embree user medium / high |\n");
+        std::printf("|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n");
         for (const SizeResult& r : results) {
             const auto& ru = r.runs;
             auto ns = [](const Timing& t) { return t.run ? Fixed(t.nsPerRay, t.nsPerRay < 100 ? 1 : 0) : std::string("n/a"); };
@@ -290,7 +325,7 @@ namespace {
                 ? ns(ru[Batch1].timing[0]) + " / " + ns(ru[Batch2].timing[0]) + " (" +
                       Fixed(ru[Batch1].timing[0].nsPerRay / ru[Batch2].timing[0].nsPerRay, 2) + "x)"
                 : std::string("n/a");
-            std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s / %s | %s / %s / %s | %s |\n",
+            std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s / %s | %s / %s / %s | %s ",
                         CountName(r.n).c_str(), ns(ru[Ours].timing[0]).c_str(), ns(ru[Bullet].timing[0]).c_str(),
                         ns(ru[Embree].timing[0]).c_str(), Ratio(ru[Ours].timing[0], ru[Bullet].timing[0]).c_str(),
                         Ratio(ru[Ours].timing[0], ru[Embree].timing[0]).c_str(), ns(ru[Ours].timing[1]).c_str(),
@@ -299,6 +334,21 @@ namespace {
                         Ratio(ru[Ours].timing[1], ru[Embree].timing[1]).c_str(), ms(Ours).c_str(), ms(Bullet).c_str(),
                         ms(Embree).c_str(),
                         bpo(Ours).c_str(), bpo(Bullet).c_str(), bpo(Embree).c_str(), batch.c_str());
+            // The Embree user-geometry columns, on the same line (the README's table row).
+            auto pair = [&](int a, int b) { return ns(ru[a].timing[0]) + " / " + ns(ru[b].timing[0]); };
+            auto pairCoh = [&](int a, int b) { return ns(ru[a].timing[1]) + " / " + ns(ru[b].timing[1]); };
+            int fastest = -1;
+            for (int e = UserMedium; e < EngineCount; ++e) {
+                if (ru[e].timing[1].run && (fastest < 0 || ru[e].timing[1].nsPerRay < ru[fastest].timing[1].nsPerRay)) {
+                    fastest = e;
+                }
+            }
+            const std::string best = fastest < 0 ? std::string("n/a")
+                : Ratio(ru[Ours].timing[1], ru[fastest].timing[1]) + " (" + std::string(engineNames[fastest]).substr(22) + ")";
+            std::printf("| %s | %s | %s | %s | %s | %s | %s / %s |\n", pair(UserMedium, UserHigh).c_str(),
+                        (Ratio(ru[Ours].timing[0], ru[UserMedium].timing[0]) + " / " + Ratio(ru[Ours].timing[0], ru[UserHigh].timing[0])).c_str(),
+                        pairCoh(UserMedium, UserHigh).c_str(), pairCoh(UserMedium8, UserHigh8).c_str(),
+                        pairCoh(UserMedium16, UserHigh16).c_str(), best.c_str(), ms(UserMedium).c_str(), ms(UserHigh).c_str());
         }
 
         const SizeResult* at100k = nullptr;
@@ -322,7 +372,15 @@ namespace {
         const auto rb = ratio(ru[Bullet].timing[0]);
         row("throughput vs Bullet", ">= 30x", rb ? Fixed(*rb, 2) + "x" : "n/a", rb ? std::optional<bool>(*rb >= 30.0) : std::nullopt);
         const auto re = ratio(ru[Embree].timing[0]);
-        row("throughput vs Embree", ">= 2x", re ? Fixed(*re, 2) + "x" : "n/a", re ? std::optional<bool>(*re >= 2.0) : std::nullopt);
+        row("throughput vs Embree triangles", ">= 2x", re ? Fixed(*re, 2) + "x" : "n/a", re ? std::optional<bool>(*re >= 2.0) : std::nullopt);
+        // Issue 12: Embree at its best is the baseline, its faster user-geometry build quality.
+        std::optional<double> ru12;
+        for (int e : {UserMedium, UserHigh}) {
+            const auto q = ratio(ru[e].timing[0]);
+            ru12 = q && (!ru12 || *q < *ru12) ? q : ru12;
+        }
+        row("throughput vs Embree user geometry (faster of medium/high)", ">= 2x", ru12 ? Fixed(*ru12, 2) + "x" : "n/a",
+            ru12 ? std::optional<bool>(*ru12 >= 2.0) : std::nullopt);
         row("incoherent ray", "< 0.5 us", Fixed(ours.nsPerRay / 1000.0, 3) + " us", ours.nsPerRay < 500.0);
         row("build, 100k objects", "< 50 ms", Fixed(ru[Ours].build.buildMs, 1) + " ms", ru[Ours].build.buildMs < 50.0);
         // The target is the tree's memory: the structure's own count where it gives one, with the
@@ -360,10 +418,16 @@ int main(int argc, char** argv) {
                 "build/release/tests/bench/raycast-bench`\n");
     std::printf("Machine: %s, %u hardware threads. Bullet %s (btCollisionWorld, btDbvtBroadphase with deferred pairs%s, rayTest with "
                 "ClosestRayResultCallback, %s ray/convex test), Embree %s (threads=1 device, RTC_BUILD_QUALITY_%s, point spheres + 12 "
-                "triangles per box, rtcIntersect1).\n",
+                "triangles per box, rtcIntersect1; and one RTC_GEOMETRY_TYPE_USER geometry, one primitive per object, "
+                "whose intersect callback calls our RayPrimitives.h tests with our tie rule, RTC_BUILD_QUALITY_MEDIUM and "
+                "_HIGH, per ray through rtcIntersect1 and in packets of 8 (and 16) consecutive rays of the span, that is "
+                "8 (16) neighbouring pixels of one row for camera rays, through rtcIntersect8 (16), coherent context flag).\n",
                 CpuName().c_str(), std::thread::hardware_concurrency(), BulletVersion().c_str(),
                 o.bulletOptimise ? " + optimize()" : "", o.bulletGjk ? "GJK" : "sub-simplex", EmbreeVersion().c_str(),
                 o.embreeQuality == EmbreeQuality::High ? "HIGH" : "MEDIUM");
+    const bool avx512 = CpuHasAvx512();
+    std::printf("AVX-512F on this CPU (__builtin_cpu_supports): %s%s.\n", avx512 ? "yes" : "no",
+                avx512 ? "" : "; the rtcIntersect16 rows are skipped");
     std::printf("Load average (1 min) at start: %s.\n", LoadAverage().c_str());
 #ifndef NDEBUG
     std::printf("WARNING: assertions are on; figures are only meaningful from the release preset.\n");
@@ -402,6 +466,7 @@ int main(int argc, char** argv) {
 
         OursEngine ours;
         std::unique_ptr<Engine> bullet, embree;
+        std::unique_ptr<EmbreeUserEngine> user[2];  // medium, high
         r.runs[Ours].build = ours.Build(objects);
         if (!o.skipBullet) {
             bullet = MakeBulletEngine(o.bulletOptimise, o.bulletGjk);
@@ -416,6 +481,19 @@ int main(int argc, char** argv) {
         r.runs[Batch1].available = r.runs[Batch2].available = OursEngine::HasBatch() && !o.skipBatch;
         r.runs[Bullet].available = bullet != nullptr;
         r.runs[Embree].available = embree != nullptr;
+        if (!o.skipEmbreeUser) {
+            for (int q = 0; q < 2; ++q) {
+                user[q] = MakeEmbreeUserEngine(q == 0 ? EmbreeQuality::Medium : EmbreeQuality::High);
+                r.runs[UserMedium + q].build = user[q]->Build(objects);
+                r.runs[UserMedium + q].available = r.runs[UserMedium8 + q].available = true;
+                r.runs[UserMedium16 + q].available = avx512;
+            }
+            std::printf("\nEmbree's native packet kernels here: 8-wide %s, 16-wide %s.\n", user[0]->NativePackets(8) ? "yes" : "no",
+                        user[0]->NativePackets(16) ? "yes" : "no");
+            if (!avx512) {
+                std::printf("rtcIntersect16 rows skipped: this CPU has no AVX-512F.\n");
+            }
+        }
 
         for (int e = 0; e < EngineCount; ++e) {
             EngineRun& run = r.runs[e];
@@ -423,7 +501,11 @@ int main(int argc, char** argv) {
             if (!run.available || !plan.run) {
                 continue;
             }
-            Engine* engine = e == Bullet ? bullet.get() : e == Embree ? embree.get() : &ours;
+            Engine* engine = e == Bullet ? bullet.get() : e == Embree ? embree.get()
+                           : IsUser(e) ? static_cast<Engine*>(user[BuildOf(e) - UserMedium].get()) : &ours;
+            if (IsUser(e)) {
+                user[BuildOf(e) - UserMedium]->SetCast(CastOf(e));
+            }
             ours.SetMode(e == Exhaustive ? OursMode::Exhaustive : e == Batch1 ? OursMode::Batch1
                          : e == Batch2 ? OursMode::Batch2 : OursMode::Closest);
             std::fprintf(stderr, "[%s] %s ...\n", CountName(n).c_str(), engineNames[e]);
@@ -432,18 +514,19 @@ int main(int argc, char** argv) {
             run.timing[1] = TimeEngine(*engine, EveryNthRow(camera, plan.rowStride), false, camera, plan.rowStride, o,
                                        run.answers[1], camera.rays.size());
         }
-        for (int p = 0; p < 6; ++p) {
+        for (int p = 0; p < PairCount; ++p) {
             for (int s = 0; s < 2; ++s) {
                 if (r.runs[pairs[p][0]].timing[s].run && r.runs[pairs[p][1]].timing[s].run) {
                     const std::string what = CountName(n) + " " + pairNames[p] + (s == 0 ? ", incoherent" : ", coherent");
                     r.agree[p][s] = Compare(r.runs[pairs[p][0]].answers[s], r.runs[pairs[p][1]].answers[s], inside[s],
                                             s == 0 ? std::span<const Ray>(incoherent) : std::span<const Ray>(camera.rays),
                                             objects, o.showMismatches, what.c_str());
-                    // Ours must match the exhaustive loop and the batch call must match ours exactly;
+                    // Ours must match the exhaustive loop, and the batch call and Embree's user geometry
+                    // (our shape tests and tie rule behind Embree's BVH) must match ours exactly;
                     // every difference from Embree must be explained (near tie, grazing, edge), and
                     // all but 0.5% of those from Bullet (its sub-simplex cast is approximate).
                     const Agreement& g = r.agree[p][s];
-                    if (p == 0 || p >= 4) {
+                    if (MustBeIdentical(p)) {
                         agreementOk = agreementOk && g.same == g.compared && g.identical == g.compared;
                     } else if (p == 2) {
                         agreementOk = agreementOk && g.Unexplained() == 0;
