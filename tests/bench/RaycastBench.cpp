@@ -248,6 +248,13 @@ namespace {
                     static_cast<double>(r.runs[Bullet].build.buildPeakBytes) / static_cast<double>(r.n),
                     static_cast<double>(r.runs[Embree].build.buildPeakBytes) / static_cast<double>(r.n),
                     r.runs[Ours].build.sceneMs, r.runs[Bullet].build.sceneMs, r.runs[Embree].build.sceneMs);
+        if (r.runs[UserMedium].available) {
+            std::printf("Embree user geometry: build peak %.1f B/object (medium), %.1f (high); creating its objects %.1f ms, %.1f ms; "
+                        "index bytes by the memory monitor + counted heap across rtcCommitScene (Bounds is called inside it).\n",
+                        static_cast<double>(r.runs[UserMedium].build.buildPeakBytes) / static_cast<double>(r.n),
+                        static_cast<double>(r.runs[UserHigh].build.buildPeakBytes) / static_cast<double>(r.n),
+                        r.runs[UserMedium].build.sceneMs, r.runs[UserHigh].build.sceneMs);
+        }
 
         std::printf("\nAgreement on the closest object (rays starting inside an object left out: %s of %s "
                     "incoherent, %s of %s coherent):\n\n",
@@ -399,7 +406,7 @@ namespace {
             const double s = b1.nsPerRay / b2.nsPerRay;
             row("batch, 2 threads vs 1", ">= 1.8x", Fixed(s, 2) + "x", s >= 1.8);
         } else {
-            row("batch, 2 threads vs 1", ">= 1.8x", "n/a (no batch call)", std::nullopt);
+            row("batch, 2 threads vs 1", ">= 1.8x", OursEngine::HasBatch() ? "n/a (skipped)" : "n/a (no batch call)", std::nullopt);
         }
     }
 }
