@@ -19,6 +19,8 @@ namespace {
             "  --repeats R         timed passes per engine, the median is reported (default 3)\n"
             "  --budget S          longest timed pass of one engine before its ray count is cut (default 30 s)\n"
             "  --embree-quality Q  medium (default) or high\n"
+            "  --embree-packets P  tiles (default: 4x2 or 4x4 pixels) or rows (8 or 16 consecutive pixels of\n"
+            "                      a row): the camera ray packets of the Embree user-geometry rows\n"
             "  --no-bullet-optimize  leave Bullet's dbvt as built by insertion (default: optimize())\n"
             "  --bullet-gjk        Bullet's GJK ray/convex cast instead of its default sub-simplex one\n"
             "  --seed N            scene and ray seed\n"
@@ -81,6 +83,13 @@ std::optional<Options> RaycastBench::ParseOptions(int argc, char** argv) {
                     return std::nullopt;
                 }
                 o.embreeQuality = v == "high" ? EmbreeQuality::High : EmbreeQuality::Medium;
+            } else if (a == "--embree-packets") {
+                const std::string v = value(i);
+                if (v != "rows" && v != "tiles") {
+                    std::fprintf(stderr, "raycast-bench: --embree-packets: rows or tiles, got '%s'\n", v.c_str());
+                    return std::nullopt;
+                }
+                o.embreeTiles = v == "tiles";
             } else if (a == "--no-bullet-optimize") {
                 o.bulletOptimise = false;
             } else if (a == "--bullet-gjk") {

@@ -22,7 +22,8 @@ namespace RaycastBench {
         bool quick = false;
         int showMismatches = 0;  // print this many disagreeing rays per pair and ray set
         bool skipExhaustive = false, skipBatch = false, skipBullet = false, skipEmbree = false;
-        bool skipEmbreeUser = false;  // the user-geometry rows (medium, high; rtcIntersect1, 8, 16)
+        bool skipEmbreeUser = false;
+        bool embreeTiles = true;      // camera packets as screen tiles (4x2, 4x4), else consecutive row pixels  // the user-geometry rows (medium, high; rtcIntersect1, 8, 16)
         std::uint64_t seed = 0x5EED0005ull;
         std::string commandLine;
     };

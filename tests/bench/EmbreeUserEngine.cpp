@@ -214,6 +214,10 @@ namespace RaycastBench {
             int Resolve(std::uintptr_t handle) const override { return handle ? static_cast<int>(handle - 1) : -1; }
 
             void SetCast(EmbreeCast c) override { cast = c; }
+            void SetImage(int width, bool tiles) override {
+                imageWidth = width;
+                useTiles = tiles;
+            }
 
             bool NativePackets(int width) const override {
                 const RTCDeviceProperty p = width == 16 ? RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED
@@ -251,31 +255,24 @@ namespace RaycastBench {
                 }
             }
 
-            // K consecutive rays of the span per packet (for camera rays, K neighbouring pixels of
-            // one row; a row whose width is not a multiple of K shares its last packet with the
-            // next row); lanes past the end are invalid.
+            // One packet of up to K rays: lane k casts rays[index[k]], or nothing if index[k] < 0.
             template <class RayHitK, int K>
-            void CastPackets(std::span<const Ray> rays, std::span<RawHit> out) {
-                BenchContext context;
-                rtcInitIntersectContext(&context.embree);
-                context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-                context.rays = rays.data();
-                for (std::size_t base = 0; base < rays.size(); base += K) {
-                    alignas(64) int valid[K];
-                    alignas(64) RayHitK rh;
-                    const int lanes = static_cast<int>(std::min<std::size_t>(K, rays.size() - base));
-                    for (int k = 0; k < K; ++k) {
-                        const std::size_t i = base + static_cast<std::size_t>(k < lanes ? k : 0);
-                        SetLane(rh, k, rays[i], static_cast<unsigned>(i));
-                        valid[k] = k < lanes ? -1 : 0;
-                    }
-                    if constexpr (K == 8) {
-                        rtcIntersect8(valid, scene, &context.embree, &rh);
-                    } else {
-                        rtcIntersect16(valid, scene, &context.embree, &rh);
-                    }
-                    for (int k = 0; k < lanes; ++k) {
-                        out[base + static_cast<std::size_t>(k)] =
+            void CastPacket(BenchContext& context, std::span<const Ray> rays, const long (&index)[K], std::span<RawHit> out) {
+                alignas(64) int valid[K];
+                alignas(64) RayHitK rh;
+                for (int k = 0; k < K; ++k) {
+                    const std::size_t i = static_cast<std::size_t>(index[k] >= 0 ? index[k] : index[0]);
+                    SetLane(rh, k, rays[i], static_cast<unsigned>(i));
+                    valid[k] = index[k] >= 0 ? -1 : 0;
+                }
+                if constexpr (K == 8) {
+                    rtcIntersect8(valid, scene, &context.embree, &rh);
+                } else {
+                    rtcIntersect16(valid, scene, &context.embree, &rh);
+                }
+                for (int k = 0; k < K; ++k) {
+                    if (index[k] >= 0) {
+                        out[static_cast<std::size_t>(index[k])] =
                             rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID
                                 ? RawHit{}
                                 : RawHit{std::uintptr_t{rh.hit.primID[k]} + 1, rh.ray.tfar[k]};
@@ -283,8 +280,45 @@ namespace RaycastBench {
                 }
             }
 
+            // Rows: K consecutive rays of the span per packet (for camera rays, K neighbouring
+            // pixels of one row; a row whose width is not a multiple of K shares its last packet
+            // with the next row). Tiles (SetImage, the span whole rows of that width): 4x2 pixels
+            // for K = 8, 4x4 for K = 16, lanes outside the image invalid.
+            template <class RayHitK, int K>
+            void CastPackets(std::span<const Ray> rays, std::span<RawHit> out) {
+                BenchContext context;
+                rtcInitIntersectContext(&context.embree);
+                context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+                context.rays = rays.data();
+                long index[K];
+                const long total = static_cast<long>(rays.size());
+                const long w = imageWidth;
+                if (useTiles && w > 0 && total % w == 0) {
+                    constexpr long tw = 4, th = K / 4;
+                    const long h = total / w;
+                    for (long y0 = 0; y0 < h; y0 += th) {
+                        for (long x0 = 0; x0 < w; x0 += tw) {
+                            for (int k = 0; k < K; ++k) {
+                                const long x = x0 + k % tw, y = y0 + k / tw;
+                                index[k] = x < w && y < h ? y * w + x : -1;
+                            }
+                            CastPacket<RayHitK, K>(context, rays, index, out);
+                        }
+                    }
+                    return;
+                }
+                for (long base = 0; base < total; base += K) {
+                    for (int k = 0; k < K; ++k) {
+                        index[k] = base + k < total ? base + k : -1;
+                    }
+                    CastPacket<RayHitK, K>(context, rays, index, out);
+                }
+            }
+
             EmbreeQuality quality;
             EmbreeCast cast = EmbreeCast::Single;
+            int imageWidth = 0;
+            bool useTiles = false;
             RTCDevice device = nullptr;
             RTCScene scene = nullptr;
             std::vector<UserObject> shapes;  // primitive i = scene object i

@@ -71,11 +71,14 @@ namespace RaycastBench {
     // Embree with one RTC_GEOMETRY_TYPE_USER geometry, one primitive per object, whose intersect
     // callback calls our tier-1 shape tests (RayPrimitives.h) with our tie rule, so its answers
     // are meant to be bit-identical to GameWorld's (EmbreeUserEngine.cpp). Cast goes through
-    // rtcIntersect1 per ray, or rtcIntersect8/16 on K consecutive rays of the span.
+    // rtcIntersect1 per ray, or rtcIntersect8/16 on K consecutive rays or on screen tiles.
     enum class EmbreeCast { Single, Packet8, Packet16 };
     class EmbreeUserEngine : public Engine {
     public:
         virtual void SetCast(EmbreeCast c) = 0;
+        // The rays of the next casts are whole rows of an image this wide (0: not an image); with
+        // `tiles`, packets are 4x2 (8) or 4x4 (16) pixel tiles, else K consecutive rays.
+        virtual void SetImage(int width, bool tiles) = 0;
         // Whether the Embree library has native K-wide packet kernels for this CPU (after Build).
         virtual bool NativePackets(int width) const = 0;
     };

@@ -427,11 +427,12 @@ int main(int argc, char** argv) {
                 "ClosestRayResultCallback, %s ray/convex test), Embree %s (threads=1 device, RTC_BUILD_QUALITY_%s, point spheres + 12 "
                 "triangles per box, rtcIntersect1; and one RTC_GEOMETRY_TYPE_USER geometry, one primitive per object, "
                 "whose intersect callback calls our RayPrimitives.h tests with our tie rule, RTC_BUILD_QUALITY_MEDIUM and "
-                "_HIGH, per ray through rtcIntersect1 and in packets of 8 (and 16) consecutive rays of the span, that is "
-                "8 (16) neighbouring pixels of one row for camera rays, through rtcIntersect8 (16), coherent context flag).\n",
+                "_HIGH, per ray through rtcIntersect1 and in packets of 8 (and 16) rays through rtcIntersect8 (16), coherent "
+                "context flag: incoherent rays 8 (16) consecutive ones, camera rays %s).\n",
                 CpuName().c_str(), std::thread::hardware_concurrency(), BulletVersion().c_str(),
                 o.bulletOptimise ? " + optimize()" : "", o.bulletGjk ? "GJK" : "sub-simplex", EmbreeVersion().c_str(),
-                o.embreeQuality == EmbreeQuality::High ? "HIGH" : "MEDIUM");
+                o.embreeQuality == EmbreeQuality::High ? "HIGH" : "MEDIUM",
+                o.embreeTiles ? "4x2 (4x4) pixel tiles" : "8 (16) neighbouring pixels of one row");
     const bool avx512 = CpuHasAvx512();
     std::printf("AVX-512F on this CPU (__builtin_cpu_supports): %s%s.\n", avx512 ? "yes" : "no",
                 avx512 ? "" : "; the rtcIntersect16 rows are skipped");
@@ -512,12 +513,16 @@ int main(int argc, char** argv) {
                            : IsUser(e) ? static_cast<Engine*>(user[BuildOf(e) - UserMedium].get()) : &ours;
             if (IsUser(e)) {
                 user[BuildOf(e) - UserMedium]->SetCast(CastOf(e));
+                user[BuildOf(e) - UserMedium]->SetImage(0, false);
             }
             ours.SetMode(e == Exhaustive ? OursMode::Exhaustive : e == Batch1 ? OursMode::Batch1
                          : e == Batch2 ? OursMode::Batch2 : OursMode::Closest);
             std::fprintf(stderr, "[%s] %s ...\n", CountName(n).c_str(), engineNames[e]);
             run.timing[0] = TimeEngine(*engine, Prefix(incoherent, plan.incoherent ? plan.incoherent : incoherent.size()),
                                        true, camera, 1, o, run.answers[0], incoherent.size());
+            if (IsUser(e)) {
+                user[BuildOf(e) - UserMedium]->SetImage(camera.width, o.embreeTiles);
+            }
             run.timing[1] = TimeEngine(*engine, EveryNthRow(camera, plan.rowStride), false, camera, plan.rowStride, o,
                                        run.answers[1], camera.rays.size());
         }
