@@ -17,6 +17,7 @@ Usage: check_report.py DEMO SOURCE_ROOT WORK_DIR     Exit 0 pass, 1 fail.
 import html.parser
 import json
 import os
+import pathlib
 import re
 import shutil
 import subprocess
@@ -131,7 +132,7 @@ def main():
 
     net_log = os.path.join(work, "net.json")
     dumped = chromium(["--window-size=1280,900", "--log-net-log=" + net_log, "--dump-dom",
-                       "file://" + report], os.path.join(work, "profile"))
+                       pathlib.Path(report).as_uri()], os.path.join(work, "profile"))
     dom = Dom()
     dom.feed(dumped)
     body = [a for t, a, _ in dom.elements if t == "body"]
@@ -185,19 +186,19 @@ def main():
     with open(bad, "w", encoding="utf-8") as f:
         f.write(text.replace("<body>", '<body><img src="http://192.0.2.1/tracker.png">', 1))
     bad_log = os.path.join(work, "net-bad.json")
-    chromium(["--log-net-log=" + bad_log, "--dump-dom", "file://" + bad], os.path.join(work, "profile-bad"))
+    chromium(["--log-net-log=" + bad_log, "--dump-dom", pathlib.Path(bad).as_uri()], os.path.join(work, "profile-bad"))
     if "http://192.0.2.1/tracker.png" not in external(page_requests(bad_log)):
         fail("the network check did not catch an external image (it cannot fail as it is)")
     os.remove(bad)
 
     phone = Dom()
-    phone.feed(chromium(["--window-size=390,844", "--dump-dom", "file://" + report], os.path.join(work, "profile")))
+    phone.feed(chromium(["--window-size=390,844", "--dump-dom", pathlib.Path(report).as_uri()], os.path.join(work, "profile")))
     phone_body = [a for t, a, _ in phone.elements if t == "body"][0]
     if phone_body.get("data-overflow-x") != "false":
         fail("the page is wider than a 390 px phone screen")
 
     shot = os.path.join(work, "report.png")
-    chromium(["--window-size=1280,2400", "--screenshot=" + shot, "file://" + report], os.path.join(work, "profile"))
+    chromium(["--window-size=1280,2400", "--screenshot=" + shot, pathlib.Path(report).as_uri()], os.path.join(work, "profile"))
     if not os.path.exists(shot) or os.path.getsize(shot) < 10000:
         fail("no screenshot of the page")
     print("ok: %d pictures, %d expect rows (%d failed), %d ray rows, %d images loaded, no network request, "
