@@ -19,12 +19,22 @@ add_executable(raycast-bench
     BenchScene.cpp
     Agreement.cpp
     AllocationCounter.cpp
+    BenchMachine.cpp
+    BenchReport.cpp
     OursEngine.cpp
     BulletEngine.cpp
     EmbreeEngine.cpp
     EmbreeUserEngine.cpp
 )
 target_link_libraries(raycast-bench PRIVATE CSC8503Common ncl_warnings embree)
+# The flags the benchmark prints at the start: CMAKE_CXX_FLAGS and the build type's flags (the
+# targets' own options, such as the warning set, are not among them).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" raycast_bench_build_type)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${raycast_bench_build_type}}" raycast_bench_flags)
+set_property(SOURCE BenchMachine.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    "RAYCAST_BENCH_CXX_FLAGS=\"${raycast_bench_flags}\""
+    "RAYCAST_BENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\""
+    "RAYCAST_BENCH_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"")
 # Bullet's headers are not warning-clean: include them as system headers.
 target_include_directories(raycast-bench SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(raycast-bench PRIVATE ${BULLET_LINK_LIBRARIES})
