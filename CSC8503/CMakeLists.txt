@@ -37,6 +37,8 @@ if(TARGET GameTechRenderer AND TARGET CSC8503Script)
     find_package(CLI11 REQUIRED)
     find_package(pugixml REQUIRED)   # --junit (Debian: libpugixml-dev)
     add_library(CSC8503Demo STATIC
+        Demo/DemoMessages.cpp
+        Demo/DemoObserve.cpp
         Demo/DemoOptions.cpp
         Demo/DemoRun.cpp
         Demo/DemoScene.cpp
