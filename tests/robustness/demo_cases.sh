@@ -371,7 +371,9 @@ screenshot $(printf 'b%.0s' $(seq 1 251)).png
         [ ! -e out ] || fail "the output folder was re-created"
         "$DEMO" script.txt --out out2 >log 2>&1 & pid=$!
         wait_pngs out2 3 $pid || fail "the run ended early: $(tail -3 log)"
-        rm -rf out2; rm -rf out2; wait $pid; got=$?; tail -3 log
+        # Stopped while the folder is removed: a run that writes faster than rm -rf deletes would
+        # otherwise keep the folder non-empty and win the race (seen once the renderer got faster).
+        kill -STOP $pid; rm -rf out2; kill -CONT $pid; wait $pid; got=$?; tail -3 log
         [ "$got" -eq 4 ] || fail "removed: exit code $got, expected 4"
         grep -qE "out2: the output folder was (removed|moved or replaced) during the run" log || fail "no message"
         [ ! -e out2 ] || fail "the removed folder was re-created" ;;
