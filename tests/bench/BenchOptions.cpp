@@ -26,8 +26,12 @@ namespace {
             "  --seed N            scene and ray seed\n"
             "  --mismatches K      print the first K disagreeing rays of each pair (to stderr)\n"
             "  --skip LIST         leave engines out: exhaustive, batch, bullet, embree (triangles),\n"
-            "                      embree-user (user geometry, every row) (comma separated)\n"
-            "  --quick             smoke run: 1k objects, 2k rays, 160x90 camera, one pass; exit status 1\n"
+            "                      embree-user (user geometry, every row), mesh (the triangle-mesh scenes)\n"
+            "                      (comma separated)\n"
+            "  --mesh-triangles N  triangles of the generated mesh scene (default 262k; the torus scene is\n"
+            "                      Assets/Meshes/torus.obj)\n"
+            "  --quick             smoke run: 1k objects, 2k rays, 160x90 camera, one pass, an 8k-triangle generated\n"
+            "                      mesh; exit status 1\n"
             "                      when ours differs from the exhaustive loop or Embree's user geometry at all\n"
             "                      (object or distance bits), from Embree's triangles other than\n"
             "                      by near ties, grazing and edge rays, or from Bullet on more than 0.5%\n"
@@ -99,12 +103,18 @@ std::optional<Options> RaycastBench::ParseOptions(int argc, char** argv) {
                 for (std::string item; std::getline(list, item, ',');) {
                     bool* flag = item == "exhaustive" ? &o.skipExhaustive : item == "batch" ? &o.skipBatch
                                : item == "bullet" ? &o.skipBullet : item == "embree" ? &o.skipEmbree
-                               : item == "embree-user" ? &o.skipEmbreeUser : nullptr;
+                               : item == "embree-user" ? &o.skipEmbreeUser : item == "mesh" ? &o.skipMesh : nullptr;
                     if (!flag) {
                         std::fprintf(stderr, "raycast-bench: --skip: unknown engine '%s'\n", item.c_str());
                         return std::nullopt;
                     }
                     *flag = true;
+                }
+            } else if (a == "--mesh-triangles") {
+                o.meshTriangles = ParseCount(value(i));
+                if (o.meshTriangles < 16) {
+                    std::fprintf(stderr, "raycast-bench: --mesh-triangles: at least 16\n");
+                    return std::nullopt;
                 }
             } else if (a == "--mismatches") {
                 o.showMismatches = std::max(0, std::atoi(value(i).c_str()));
@@ -121,6 +131,7 @@ std::optional<Options> RaycastBench::ParseOptions(int argc, char** argv) {
             o.width = 160;
             o.height = 90;
             o.repeats = 1;
+            o.meshTriangles = 8192;
         }
         if (o.incoherentRays == 0) {
             std::fprintf(stderr, "raycast-bench: --rays must be positive\n");

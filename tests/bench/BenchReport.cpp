@@ -38,11 +38,13 @@ namespace RaycastBench {
         return s;
     }
 
+    std::string NsCell(const Timing& t, std::size_t allRays);
+
     namespace {
         std::string Ns(double ns) { return Fixed(ns, ns < 100 ? 1 : 0); }
+    }
 
-        // "median (min M, CPU C)", ns per ray, and the ray count where it is not `allRays`.
-        std::string NsCell(const Timing& t, std::size_t allRays) {
+    std::string NsCell(const Timing& t, std::size_t allRays) {
             if (!t.run) {
                 return "n/a";
             }
@@ -55,6 +57,7 @@ namespace RaycastBench {
             }
             return s + ")";
         }
+    namespace {
         std::string Ratio(const Timing& ours, const Timing& other) {
             if (!ours.run || !other.run || !(ours.nsPerRay > 0) || ours.rays == 0 || other.rays == 0) {
                 return "n/a";

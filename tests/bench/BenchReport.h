@@ -58,6 +58,8 @@ namespace RaycastBench {
 
     std::string Fixed(double v, int digits);
     std::string Thousands(std::size_t n);
+    // "median (min M, CPU C)" in ns per ray, with the ray count where it is not `allRays`.
+    std::string NsCell(const Timing& t, std::size_t allRays);
     void PrintSize(const SizeResult& r);
     void PrintSummary(const std::vector<SizeResult>& results);
 }

@@ -25,8 +25,10 @@ add_executable(raycast-bench
     BulletEngine.cpp
     EmbreeEngine.cpp
     EmbreeUserEngine.cpp
+    EmbreeMeshEngine.cpp
+    MeshBench.cpp
 )
-target_link_libraries(raycast-bench PRIVATE CSC8503Common ncl_warnings embree)
+target_link_libraries(raycast-bench PRIVATE CSC8503Common ncl_warnings embree ncl_assets)
 # The flags the benchmark prints at the start: CMAKE_CXX_FLAGS and the build type's flags (the
 # targets' own options, such as the warning set, are not among them).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" raycast_bench_build_type)

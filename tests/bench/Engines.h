@@ -10,6 +10,10 @@
 #include <span>
 #include <string>
 
+namespace NCL::CSC8503 {
+    class TriangleMesh;
+}
+
 namespace RaycastBench {
     struct RawHit {
         std::uintptr_t handle = 0;  // 0: miss; else engine-specific (object pointer, geometry ids)
@@ -85,4 +89,14 @@ namespace RaycastBench {
     std::unique_ptr<EmbreeUserEngine> MakeEmbreeUserEngine(EmbreeQuality quality);
     // AVX-512F on this CPU (__builtin_cpu_supports): the condition for timing 16-ray packets.
     bool CpuHasAvx512();
+
+    // Embree's own triangle path on one mesh (EmbreeMeshEngine.cpp): a threads=1 device, one
+    // RTC_GEOMETRY_TYPE_TRIANGLE geometry of the mesh's buffers, RTC_SCENE_FLAG_NONE. Build() ignores
+    // its argument (the mesh is given here). Cast: rtcIntersect1, or packets of K consecutive rays,
+    // or 4x2 / 4x4 pixel tiles when the span is whole rows of an image imageWidth wide.
+    class EmbreeMeshEngine : public Engine {
+    public:
+        virtual void SetCast(int packetWidth, int imageWidth) = 0;  // packetWidth 1, 8 or 16
+    };
+    std::unique_ptr<EmbreeMeshEngine> MakeEmbreeMeshEngine(const NCL::CSC8503::TriangleMesh& mesh, EmbreeQuality quality);
 }

@@ -7,7 +7,9 @@
 #include "BenchOptions.h"
 #include "BenchReport.h"
 #include "BenchScene.h"
+#include "BenchTiming.h"
 #include "Engines.h"
+#include "MeshBench.h"
 
 #include <algorithm>
 #include <cmath>
@@ -47,12 +49,6 @@ namespace {
         }
     }
 
-    double Median(std::vector<double> v) {
-        std::sort(v.begin(), v.end());
-        const std::size_t m = v.size() / 2;
-        return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-    }
-
     // The rays of one ray set an engine is timed on: a prefix of the incoherent rays (set 0) or
     // every k-th camera row (set 1), split into rays whose origin is outside every object (`rest`)
     // and rays whose origin is inside one, which are timed apart.
@@ -90,37 +86,6 @@ namespace {
         const CameraRays& camera;
         const std::vector<char>* inside;
         std::map<SetKey, RaySets> cache;
-    };
-
-    // Wall and process CPU time per ray of each timed pass of one engine on one set of rays.
-    struct Passes {
-        std::vector<double> wall, cpu;
-        void Time(Engine& engine, const RaySubset& s, std::vector<RawHit>& out) {
-            out.resize(s.rays.size());
-            if (s.rays.empty()) {
-                return;
-            }
-            const double c0 = ProcessCpuSeconds();
-            const double w0 = WallSeconds();
-            engine.Cast(s.rays, out);
-            const double w1 = WallSeconds();
-            const double c1 = ProcessCpuSeconds();
-            const double n = static_cast<double>(s.rays.size());
-            wall.push_back((w1 - w0) * 1e9 / n);
-            cpu.push_back(std::max(0.0, c1 - c0 - CpuClockOverheadSeconds()) * 1e9 / n);
-        }
-        Timing Result(std::size_t rays, bool cut) const {
-            Timing t;
-            t.run = true;
-            t.rays = rays;
-            t.cut = cut;
-            if (!wall.empty()) {
-                t.nsPerRay = Median(wall);
-                t.minNsPerRay = *std::min_element(wall.begin(), wall.end());
-                t.cpuNsPerRay = Median(cpu);
-            }
-            return t;
-        }
     };
 
     void Record(Answers& answers, const Engine& engine, const RaySubset& s, const std::vector<RawHit>& out) {
@@ -361,6 +326,10 @@ int main(int argc, char** argv) {
         results.push_back(std::move(r));
     }
     PrintSummary(results);
+    if (!o.skipMesh) {
+        const bool meshOk = RunMeshBench(o, avx512);
+        agreementOk = agreementOk && meshOk;
+    }
     std::printf("\nLoad average (1 min) at the end: %s.\n", LoadAverage().c_str());
     if (o.quick) {
         std::printf("\nquick agreement check: %s\n", agreementOk ? "ok" : "FAILED");
