@@ -16,7 +16,8 @@ namespace {
             "  --sizes LIST        object counts, comma separated (1k,10k,100k,1M; default all four)\n"
             "  --rays N            incoherent rays (default 200k)\n"
             "  --camera WxH        coherent primary rays, one per pixel (default 1280x720)\n"
-            "  --repeats R         timed passes per engine, the median is reported (default 3)\n"
+            "  --repeats R         timed passes per engine, interleaved (pass r of every engine before pass\n"
+            "                      r + 1 of any); the median, fastest and median CPU time reported (default 3)\n"
             "  --budget S          longest timed pass of one engine before its ray count is cut (default 30 s)\n"
             "  --embree-quality Q  medium (default) or high\n"
             "  --embree-packets P  tiles (default: 4x2 or 4x4 pixels) or rows (8 or 16 consecutive pixels of\n"
@@ -35,7 +36,9 @@ namespace {
             "                      when ours differs from the exhaustive loop or Embree's user geometry at all\n"
             "                      (object or distance bits), from Embree's triangles other than\n"
             "                      by near ties, grazing and edge rays, or from Bullet on more than 0.5%\n"
-            "                      of the rays without such a reason");
+            "                      of the rays without such a reason; or, on the mesh scenes, when ours\n"
+            "                      differs from the exhaustive triangle loop at all, or from Embree's\n"
+            "                      triangles other than at a triangle edge");
     }
 }
 
