@@ -7,6 +7,7 @@ endif()
 
 add_library(GameTechRenderer STATIC
     GameTechRenderer.cpp
+    GameTechRendererPick.cpp
     OverlayGeometry.cpp
 )
 target_include_directories(GameTechRenderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -19,6 +19,7 @@ add_library(NCLFileIO STATIC
     Image.cpp
     ImageReader.cpp
     OutputFolder.cpp
+    PendingFile.cpp
     ImageCompare.cpp
     PNGWriter.cpp
 )

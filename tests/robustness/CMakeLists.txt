@@ -1,4 +1,5 @@
-# The demo under hostile inputs, through the real executable: each case of demo_cases.sh is one
+# The demo under hostile inputs, through the real executable: each case of demo_cases.sh (and of
+# run_output_cases.sh, which it sources for the --video, --junit and --report cases) is one
 # CTest test, Robustness.<case>, checking the exit code, a key phrase and what is left on disk.
 # ExtremeObjectsTests: objects at 1e7 and with zero or negative scale, hit and drawn.
 if(NOT TARGET csc8503-demo)

@@ -7,6 +7,7 @@
 # Exit 0 pass, 1 fail, 77 skipped (CTest SKIP_RETURN_CODE) where the machine cannot stage the case.
 set -uo pipefail
 case_name=${1:?usage: demo_cases.sh CASE}
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 : "${DEMO:?}" "${TOOL:?}" "${SRC:?}" "${WORK:?}"
 for m in "$WORK"/small "$WORK"/ro; do mountpoint -q "$m" 2>/dev/null && umount "$m"; done
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
@@ -437,77 +438,6 @@ screenshot $(printf 'b%.0s' $(seq 1 251)).png
         [ -z "$(find c2 -mindepth 1)" ] || fail "--no-shader-cache: Mesa still wrote $(find c2 -type f | wc -l) files" ;;
 
     # --- interrupted and long runs ---
-    # --- the run's own outputs: --video, --junit, --report (each refused before the first frame) ---
-    VideoUnknownExtension)
-        run_script 2 "--video: 'run.avi' has an unknown video extension; use .mp4 (H.264), .webm (VP9) or .gif" "$shot" --video run.avi
-        no_output ;;
-    VideoHugeWindow)
-        run_script 2 "--video: 'run.mp4': a 16384x16384 window is too large for a video: at most 8192 pixels a side" \
-            "window 16384 16384
-$shot" --video run.mp4
-        no_output ;;
-    VideoOddSize)
-        run_script 2 "--video: 'run.mp4': H.264 in yuv420p needs an even width and height; the window is 65x64" \
-            "window 65 64
-$shot" --video run.mp4
-        no_output ;;
-    VideoNoEncoder)
-        # An FFmpeg built without the encoder, as an encoder name this FFmpeg lacks: exit 3.
-        run_script 3 "--video: 'run.mp4': FFmpeg has no video encoder 'none-such' for H.264" "$shot" --video run.mp4 --video-encoder none-such
-        no_output ;;
-    VideoUnwritable)
-        # Where the video goes is a file (exit 4), or a screenshot's folder (exit 2): before the first frame.
-        mkdir out && : >out/sub
-        run_script 4 "--video: name 'sub/run.mp4' " "$shot" --video sub/run.mp4
-        [ ! -e out/a.png ] || fail "a screenshot was written before the refusal"
-        rm -r out
-        run_script 2 "uses 'run.mp4' as a folder, but --video writes the file 'run.mp4'" 'wait 1
-screenshot run.mp4/a.png
-' --video run.mp4
-        no_output ;;
-    VideoSizeLimit)
-        # The video outgrows RLIMIT_FSIZE mid-run: exit 4 naming it; no video and no temporary left.
-        printf 'window 640 360\ntap Q\nwait 120\n' >script.txt
-        prlimit --fsize=20000 "$DEMO" script.txt --out out --video run.mp4 >log 2>&1; got=$?; cat log
-        [ "$got" -eq 4 ] || fail "exit code $got, expected 4"
-        grep -qF "out/run.mp4: file size limit exceeded (RLIMIT_FSIZE)" log || fail "limit not named"
-        [ ! -e out/run.mp4 ] || fail "a partial run.mp4 is left"
-        only_outputs out ;;
-    JUnitBadName)
-        run_script 2 "--junit: name '../results.xml' must not climb out of the output folder" "$shot" --junit ../results.xml
-        run_script 2 "--junit: name 'results.txt' must end in .xml" "$shot" --junit results.txt
-        no_output ;;
-    ReportOwnOutput)
-        run_script 2 "--dump-scene: 'out/report.html' is the run's own --report file 'report.html'" "$shot" --report --dump-scene out/report.html
-        run_script 2 "--dump-scene: 'out/j.xml' is the run's own --junit file 'j.xml'" "$shot" --junit j.xml --dump-scene out/j.xml
-        no_output ;;
-    ReportAfterFailedExpect)
-        # An expect that fails (exit 1) still gets its report and JUnit file, whole.
-        run_script 1 "report: out/report.html" 'wait 1
-expect selected cube-0-4
-' --report --junit j.xml
-        [ -s out/report.html ] && [ -s out/j.xml ] || fail "report or JUnit file missing"
-        grep -q "<failure" out/j.xml || fail "the failed expect is not a JUnit failure"
-        only_outputs out ;;
-    VideoStoppedBySignal)
-        # SIGTERM mid-run: exit 143, no video, no report, no temporary.
-        long_script script.txt 400
-        "$DEMO" script.txt --out out --video run.mp4 --report >log 2>&1 & pid=$!
-        wait_pngs out 3 "$pid" || fail "the run ended before 3 screenshots"
-        kill -TERM "$pid"; wait "$pid"; got=$?; cat log
-        [ "$got" -eq 143 ] || fail "exit code $got, expected 143"
-        grep -qF "no scene dump, report, JUnit file or video" log || fail "the stop message does not say what was not written"
-        [ ! -e out/run.mp4 ] && [ ! -e out/report.html ] || fail "a video or report was left"
-        only_outputs out ;;
-    ProgressOnTerminal)
-        # A progress line on stderr when it is a terminal (script(1) gives the run one), none otherwise.
-        long_script script.txt 150
-        script -qec "'$DEMO' script.txt --out out --video run.mp4" /dev/null >tty.log 2>&1 || true
-        grep -qE "frame [0-9]+ of [0-9]+ \([0-9]+%\), [0-9.]+ frames/s, [0-9]+ s left" tty.log || fail "no progress line on a terminal: $(tail -c 300 tty.log)"
-        rm -rf out
-        "$DEMO" script.txt --out out --video run.mp4 >log 2>&1 || fail "the run failed: $(tail -5 log)"
-        ! grep -q "frames/s" log || fail "a progress line went to a file"
-        echo "ok: progress on a terminal, none in a file" ;;
     KilledRunLeavesCompleteFiles)
         # A long run with a click and a screenshot every few frames, killed with SIGKILL once some
         # pictures exist: every PNG left decodes, every events.jsonl line parses.
@@ -552,6 +482,6 @@ expect selected cube-0-4
         run 0 "expectations" --out out
         grep -qE "expectations [0-9]+ passed, 0 failed" log || fail "an expectation failed"
         complete_outputs out ;;
-    *) fail "unknown case $case_name" ;;
+    *) . "$here/run_output_cases.sh" || fail "cannot read $here/run_output_cases.sh" ;;   # --video, --junit, --report
 esac
 exit 0
