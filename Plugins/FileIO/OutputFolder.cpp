@@ -379,6 +379,14 @@ namespace NCL::Rendering {
         if (!ValidName(name)) {
             return Status::Error(shown + ": not a relative name inside the output folder");
         }
+        // A folder removed or moved after this check makes the steps below fail with ENOENT;
+        // `failed` then reports that, as the check would have.
+        auto failed = [&](Status why) {
+            if (Status there = CheckStillThere(); !there) {
+                return Status::Error(shown + ": not written: " + there.Message());
+            }
+            return why;
+        };
         if (Status there = CheckStillThere(); !there) {
             return Status::Error(shown + ": not written: " + there.Message());
         }
@@ -386,7 +394,7 @@ namespace NCL::Rendering {
         Status error;
         Fd parent(OpenParent(name, true, leaf, error));
         if (parent.fd < 0) {
-            return error;
+            return failed(error);
         }
         struct stat before {};
         if (::fstatat(parent.fd, leaf.c_str(), &before, AT_SYMLINK_NOFOLLOW) == 0 &&
@@ -400,7 +408,7 @@ namespace NCL::Rendering {
             fd.fd = ::openat(parent.fd, temporary.c_str(),
                              O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC | (append ? O_APPEND : 0), 0666);
             if (fd.fd < 0 && errno != EEXIST) {
-                return Status::Error(shown + ": cannot create temporary file: " + Reason(errno));
+                return failed(Status::Error(shown + ": cannot create temporary file: " + Reason(errno)));
             }
         }
         if (fd.fd < 0) {
