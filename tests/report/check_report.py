@@ -27,6 +27,7 @@ CHROMIUM_FLAGS = [
     "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars", "--no-first-run",
     "--disable-background-networking", "--disable-component-update", "--disable-sync",
     "--disable-default-apps", "--disable-extensions", "--mute-audio",
+    "--disable-dev-shm-usage",   # containers often give /dev/shm 64 MB: use /tmp instead
     # Networking off for the page: no name resolves, and any proxy connection is refused.
     "--host-resolver-rules=MAP * ~NOTFOUND", "--proxy-server=http://127.0.0.1:9",
     "--virtual-time-budget=10000",
