@@ -24,6 +24,7 @@ add_executable(raycast-bench
     OursEngine.cpp
     BulletEngine.cpp
     EmbreeEngine.cpp
+    EmbreeSupport.cpp
     EmbreeUserEngine.cpp
     EmbreeMeshEngine.cpp
     MeshBench.cpp

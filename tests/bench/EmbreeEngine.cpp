@@ -1,4 +1,5 @@
 #include "AllocationCounter.h"
+#include "EmbreeSupport.h"
 #include "Engines.h"
 
 #include <embree3/rtcore.h>
@@ -14,19 +15,6 @@ namespace RaycastBench {
         using Clock = std::chrono::steady_clock;
         double MsSince(Clock::time_point t0) {
             return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-        }
-
-        // Embree's own allocations (buffers, BVH) are reported here, before (post = false) and after
-        // (post = true) each; counting the "before" call only keeps one entry per allocation.
-        bool MemoryMonitor(void*, ssize_t bytes, bool post) {
-            if (!post) {
-                AddExternalBytes(static_cast<std::int64_t>(bytes));
-            }
-            return true;
-        }
-
-        void ErrorHandler(void*, RTCError code, const char* message) {
-            std::fprintf(stderr, "embree error %d: %s\n", static_cast<int>(code), message ? message : "");
         }
 
         // One device with threads=1 (single-threaded build, as the other engines), one scene with
@@ -49,12 +37,7 @@ namespace RaycastBench {
                 {
                     const HeapDelta heap;
                     const auto t0 = Clock::now();
-                    device = rtcNewDevice("threads=1");
-                    if (!device) {
-                        throw std::runtime_error("rtcNewDevice failed");
-                    }
-                    rtcSetDeviceErrorFunction(device, ErrorHandler, nullptr);
-                    rtcSetDeviceMemoryMonitorFunction(device, MemoryMonitor, nullptr);
+                    device = NewBenchDevice();
                     for (std::size_t i = 0; i < objects.size(); ++i) {
                         (objects[i].type == VolumeType::Sphere ? sphereObject : boxObject).push_back(static_cast<int>(i));
                     }

@@ -1,5 +1,6 @@
 // Embree's own triangle path on one mesh, for the triangle-mesh scenes (MeshBench.cpp).
 #include "AllocationCounter.h"
+#include "EmbreeSupport.h"
 #include "BenchMachine.h"
 #include "Engines.h"
 
@@ -12,13 +13,6 @@
 namespace RaycastBench {
     namespace {
         using NCL::CSC8503::TriangleMesh;
-
-        bool MemoryMonitor(void*, ssize_t bytes, bool post) {
-            if (!post) {
-                AddExternalBytes(static_cast<std::int64_t>(bytes));
-            }
-            return true;
-        }
 
         // Embree's triangle geometry: one device with threads=1, one RTC_GEOMETRY_TYPE_TRIANGLE
         // geometry of the mesh's vertex and index buffers, RTC_SCENE_FLAG_NONE (its fast,
@@ -37,8 +31,7 @@ namespace RaycastBench {
             }
             BuildStats Build(std::span<const SceneObject>) override {
                 BuildStats stats;
-                device = rtcNewDevice("threads=1");
-                rtcSetDeviceMemoryMonitorFunction(device, MemoryMonitor, nullptr);
+                device = NewBenchDevice();
                 scene = rtcNewScene(device);
                 rtcSetSceneBuildQuality(scene, quality == EmbreeQuality::High ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_MEDIUM);
                 rtcSetSceneFlags(scene, RTC_SCENE_FLAG_NONE);
@@ -128,28 +121,8 @@ namespace RaycastBench {
                 RTCIntersectContext context;
                 rtcInitIntersectContext(&context);
                 context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-                long index[K];
-                const long total = static_cast<long>(rays.size()), w = imageWidth;
-                if (w > 0 && total % w == 0) {
-                    constexpr long tw = 4, th = K / 4;
-                    const long h = total / w;
-                    for (long y0 = 0; y0 < h; y0 += th) {
-                        for (long x0 = 0; x0 < w; x0 += tw) {
-                            for (int k = 0; k < K; ++k) {
-                                const long x = x0 + k % tw, y = y0 + k / tw;
-                                index[k] = x < w && y < h ? y * w + x : -1;
-                            }
-                            CastPacket<RayHitK, K>(context, rays, index, out);
-                        }
-                    }
-                    return;
-                }
-                for (long base = 0; base < total; base += K) {
-                    for (int k = 0; k < K; ++k) {
-                        index[k] = base + k < total ? base + k : -1;
-                    }
-                    CastPacket<RayHitK, K>(context, rays, index, out);
-                }
+                ForEachPacket<K>(static_cast<long>(rays.size()), imageWidth, true,
+                                 [&](const long (&index)[K]) { CastPacket<RayHitK, K>(context, rays, index, out); });
             }
 
             const TriangleMesh& mesh;

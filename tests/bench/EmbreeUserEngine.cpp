@@ -1,4 +1,5 @@
 #include "AllocationCounter.h"
+#include "EmbreeSupport.h"
 #include "Engines.h"
 
 #include "RayPrimitives.h"
@@ -17,18 +18,6 @@ namespace RaycastBench {
         using Clock = std::chrono::steady_clock;
         double MsSince(Clock::time_point t0) {
             return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-        }
-
-        // As in EmbreeEngine.cpp: count each of Embree's allocations once, on the "before" call.
-        bool MemoryMonitor(void*, ssize_t bytes, bool post) {
-            if (!post) {
-                AddExternalBytes(static_cast<std::int64_t>(bytes));
-            }
-            return true;
-        }
-
-        void ErrorHandler(void*, RTCError code, const char* message) {
-            std::fprintf(stderr, "embree error %d: %s\n", static_cast<int>(code), message ? message : "");
         }
 
         // Embree's documented way to hand a callback its own data: a context whose first member is
@@ -166,12 +155,7 @@ namespace RaycastBench {
                 {
                     const HeapDelta heap;
                     const auto t0 = Clock::now();
-                    device = rtcNewDevice("threads=1");
-                    if (!device) {
-                        throw std::runtime_error("rtcNewDevice failed");
-                    }
-                    rtcSetDeviceErrorFunction(device, ErrorHandler, nullptr);
-                    rtcSetDeviceMemoryMonitorFunction(device, MemoryMonitor, nullptr);
+                    device = NewBenchDevice();
                     shapes.reserve(objects.size());
                     for (const SceneObject& s : objects) {
                         shapes.push_back({s.type, s.centre, s.half,
@@ -280,39 +264,16 @@ namespace RaycastBench {
                 }
             }
 
-            // Rows: K consecutive rays of the span per packet (for camera rays, K neighbouring
-            // pixels of one row; a row whose width is not a multiple of K shares its last packet
-            // with the next row). Tiles (SetImage, the span whole rows of that width): 4x2 pixels
-            // for K = 8, 4x4 for K = 16, lanes outside the image invalid.
+            // Packets in ForEachPacket's order: tiles (SetImage, the span whole rows of that width)
+            // or rows.
             template <class RayHitK, int K>
             void CastPackets(std::span<const Ray> rays, std::span<RawHit> out) {
                 BenchContext context;
                 rtcInitIntersectContext(&context.embree);
                 context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
                 context.rays = rays.data();
-                long index[K];
-                const long total = static_cast<long>(rays.size());
-                const long w = imageWidth;
-                if (useTiles && w > 0 && total % w == 0) {
-                    constexpr long tw = 4, th = K / 4;
-                    const long h = total / w;
-                    for (long y0 = 0; y0 < h; y0 += th) {
-                        for (long x0 = 0; x0 < w; x0 += tw) {
-                            for (int k = 0; k < K; ++k) {
-                                const long x = x0 + k % tw, y = y0 + k / tw;
-                                index[k] = x < w && y < h ? y * w + x : -1;
-                            }
-                            CastPacket<RayHitK, K>(context, rays, index, out);
-                        }
-                    }
-                    return;
-                }
-                for (long base = 0; base < total; base += K) {
-                    for (int k = 0; k < K; ++k) {
-                        index[k] = base + k < total ? base + k : -1;
-                    }
-                    CastPacket<RayHitK, K>(context, rays, index, out);
-                }
+                ForEachPacket<K>(static_cast<long>(rays.size()), imageWidth, useTiles,
+                                 [&](const long (&index)[K]) { CastPacket<RayHitK, K>(context, rays, index, out); });
             }
 
             EmbreeQuality quality;
