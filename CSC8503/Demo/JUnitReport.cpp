@@ -16,12 +16,6 @@ namespace {
     }
 
     std::string Stem(const std::string& file) { return std::filesystem::path(file).stem().string(); }
-
-    std::string Trimmed(const std::string& line) {
-        const std::size_t first = line.find_first_not_of(" \t");
-        if (first == std::string::npos) return {};
-        return line.substr(first, line.find_last_not_of(" \t") - first + 1);
-    }
 }
 
 std::string NCL::CSC8503::JUnitXml(const RunRecord& run, const std::string& outDir, const std::string& hostname) {
@@ -65,7 +59,7 @@ std::string NCL::CSC8503::JUnitXml(const RunRecord& run, const std::string& outD
 
     const std::string classname = Stem(run.scriptFile);
     for (const RecordedExpectation& e : run.expectations) {
-        const std::string name = suiteName + ":" + std::to_string(e.line) + ": " + Trimmed(e.text);
+        const std::string name = suiteName + ":" + std::to_string(e.line) + ": " + e.text;
         pugi::xml_node testcase = suite.append_child("testcase");
         testcase.append_attribute("name") = name.c_str();
         testcase.append_attribute("classname") = classname.c_str();

@@ -146,14 +146,16 @@ document.body.dataset.overflowX=document.documentElement.scrollWidth>window.inne
         }
         std::map<std::int64_t, int> rays;
         for (const RayEvent& r : run.rays) ++rays[r.frame];
+        std::map<std::int64_t, std::vector<std::size_t>> captures;  // frame -> its pictures, in order
+        for (std::size_t c = 0; c < run.captures.size(); ++c) captures[run.captures[c].frame].push_back(c);
         h += "<section id=\"timeline\"><h2>Frames</h2><div class=\"wide\"><table><thead><tr><th>frame</th><th>script "
              "lines</th><th>rays</th><th>pictures</th></tr></thead><tbody>";
         for (const auto& [frame, ls] : lines) {
             h += "<tr id=\"frame-" + std::to_string(frame) + "\"><td class=\"num\">" + std::to_string(frame) + "</td><td>";
             for (const int l : ls) h += LineLink(l) + " ";
             h += "</td><td class=\"num\">" + std::to_string(rays.count(frame) ? rays[frame] : 0) + "</td><td>";
-            for (std::size_t c = 0; c < run.captures.size(); ++c) {
-                if (run.captures[c].frame == frame) {
+            if (const auto shots = captures.find(frame); shots != captures.end()) {
+                for (const std::size_t c : shots->second) {
                     h += "<a href=\"#capture-" + std::to_string(c) + "\">" + Escape(run.captures[c].name) + "</a> ";
                 }
             }

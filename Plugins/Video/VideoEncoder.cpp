@@ -66,7 +66,7 @@ namespace NCL::Rendering {
 
     struct VideoEncoder::State {
         PendingFile* file = nullptr;
-        int writeError = 0;  // errno of the first failed write
+        Status writeStatus;  // the first failed write's, else success
         AVFormatContext* format = nullptr;
         AVIOContext* io = nullptr;
         AVCodecContext* codec = nullptr;
@@ -91,21 +91,15 @@ namespace NCL::Rendering {
             }
         }
 
+        // The muxer's writes go through PendingFile::Write (all bytes or its message, naming the
+        // file and the reason; the temporary is removed on failure). The first failure is kept.
         static int Write(void* opaque, WriteData data, int size) {
             auto* self = static_cast<State*>(opaque);
-            const int fd = self->file->Descriptor();
-            int left = size;
-            while (left > 0) {
-                const ssize_t n = ::write(fd, data, static_cast<std::size_t>(left));
-                if (n < 0 && errno == EINTR) continue;
-                if (n <= 0) {
-                    self->writeError = n < 0 ? errno : ENOSPC;
-                    return AVERROR(self->writeError);
-                }
-                data += n;
-                left -= static_cast<int>(n);
+            if (!self->writeStatus) {
+                return AVERROR(EIO);
             }
-            return size;
+            self->writeStatus = self->file->Write(data, static_cast<std::size_t>(size));
+            return self->writeStatus ? size : AVERROR(EIO);
         }
 
         static std::int64_t Seek(void* opaque, std::int64_t offset, int whence) {
@@ -119,13 +113,11 @@ namespace NCL::Rendering {
             return at < 0 ? AVERROR(errno) : static_cast<std::int64_t>(at);
         }
 
-        // The message of a libav call that failed: a write error says so with errno's words.
+        // The message of a libav call that failed: a failed write's own message when there was one.
         Status Error(const std::string& what, int code, Failure& failure) const {
-            if (writeError != 0) {
+            if (!writeStatus) {
                 failure = Failure::Write;
-                const std::string reason = writeError == EFBIG ? "file size limit exceeded (RLIMIT_FSIZE): write failed: "
-                                                               : "write failed: ";
-                return Status::Error(file->Shown() + ": " + reason + std::strerror(writeError));
+                return writeStatus;
             }
             return Status::Error(file->Shown() + ": " + what + ": " + AvError(code));
         }
@@ -296,7 +288,7 @@ namespace NCL::Rendering {
             return s.Error("cannot write the video trailer", r, failure);
         }
         avio_flush(s.io);
-        if (s.writeError != 0 || s.io->error < 0) {
+        if (!s.writeStatus || s.io->error < 0) {
             return s.Error("cannot write the video", s.io->error, failure);
         }
         return Status::Ok();
