@@ -126,6 +126,10 @@ namespace NCL::CSC8503 {
         size_t MemoryBytes() const;
         size_t NodeCount() const { return nodes.size(); }
         size_t LeafCount() const { return leaves.size(); }
+        // The arrays Traverse walks (node 0 is the root), for traversals compiled apart, such as
+        // the world query's per-instruction-set paths (WorldBVHPaths.h).
+        const Node* NodeData() const { return nodes.data(); }
+        const Leaf* LeafData() const { return leaves.data(); }
 
         // Checks the structure (Box2D's b2DynamicTree_Validate): nodes in pre-order with parent
         // links that point back, every lane's box holding its child's boxes, every leaf block
