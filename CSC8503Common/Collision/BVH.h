@@ -26,6 +26,9 @@
 // overlaps the segment [0, tmax] of the ray as computed in floating point with the far distances
 // rounded up (Ize, "Robust BVH Ray Traversal", JCGT 2013: the far inverse direction scaled by
 // 1 + 2 gamma(3)). Callers add their own tolerance for their primitive tests to the boxes.
+//
+// The traversal loop itself is BVHTraverse.inl, so that the world query can compile it again for
+// other instruction sets (CSC8503Common/World/RayQueryPath.h); Traverse here is its baseline.
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
@@ -171,22 +174,6 @@ namespace NCL::CSC8503 {
         int32_t BuildNode(BuildState& s, uint32_t begin, uint32_t end, const BVHBox& bounds, uint32_t parentCode,
                           int depth);
         int32_t BuildLeaf(BuildState& s, uint32_t begin, uint32_t end, uint32_t parentCode);
-        // Starts loading a child (node or leaf block) into the cache.
-        void Prefetch(int32_t ref) const {
-#if NCL_BVH_SSE2
-            const char* p = ref >= 0 ? reinterpret_cast<const char*>(&nodes[static_cast<uint32_t>(ref)])
-                                     : reinterpret_cast<const char*>(&leaves[(~static_cast<uint32_t>(ref)) >> 3]);
-            _mm_prefetch(p, _MM_HINT_T0);
-            _mm_prefetch(p + 64, _MM_HINT_T0);
-            if (ref >= 0) {
-                for (size_t line = 2; line * 64 < sizeof(Node); ++line) {
-                    _mm_prefetch(p + 64 * line, _MM_HINT_T0);
-                }
-            }
-#else
-            (void)ref;
-#endif
-        }
         BVHBox LeafUnion(uint32_t leaf) const;
         BVHBox NodeUnion(uint32_t node) const;
         void SetLane(uint32_t code, const BVHBox& b);
@@ -273,92 +260,24 @@ namespace NCL::CSC8503 {
                 Store(tNear, tn);
                 return LessEqualMask(tn, tf);
             }
+            // The Lanes interface of BVHTraverse.inl: two four-lane tests per node.
+            uint32_t TestNode(const BVH8::Node& n, float tmax, float* tNear) const {
+                uint32_t mask = 0;
+                for (uint32_t h = 0; h < BVH8::NodeWidth; h += 4) {
+                    mask |= static_cast<uint32_t>(Test(&n.bounds[0][h], BVH8::NodeWidth, tmax, tNear + h)) << h;
+                }
+                return mask;
+            }
+            uint32_t TestLeaf(const BVH8::Leaf& l, float tmax, float* tNear) const {
+                return static_cast<uint32_t>(Test(&l.bounds[0][0], 4, tmax, tNear));
+            }
         };
     }
 
+#include "BVHTraverse.inl"
+
     template <bool Count, class Fn, class Pre>
     bool BVH8::TraverseImpl(const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre, TraversalCounters* counters) const {
-        if (nodes.empty()) {
-            return false;
-        }
-        struct Entry {
-            int32_t ref;
-            float t;
-        };
-        // Depth is capped at build time (MaxDepth); each level leaves at most NodeWidth - 1 entries.
-        constexpr int StackSize = (NodeWidth - 1) * MaxDepth + 8;
-        Entry stack[StackSize];
-        int sp = 0;
-        const BVHDetail::RayLanes lanes(ray);
-        alignas(16) float tn[NodeWidth];
-        int32_t ref = 0;
-        for (;;) {
-            if (ref >= 0) {
-                const Node& node = nodes[static_cast<uint32_t>(ref)];
-                if constexpr (Count) {
-                    ++counters->nodes;
-                }
-                int mask = 0;
-                for (uint32_t h = 0; h < NodeWidth; h += 4) {
-                    mask |= lanes.Test(&node.bounds[0][h], NodeWidth, tmax, tn + h) << h;
-                }
-                if (mask != 0) {
-                    // Near child first: gather the passed lanes, sort by entry, push the farther
-                    // ones farthest first and descend into the nearest.
-                    Entry hit[NodeWidth];
-                    int count = 0;
-                    for (uint32_t i = 0; i < NodeWidth; ++i) {
-                        if (mask & (1 << i)) {
-                            Prefetch(node.child[i]);
-                            if (node.child[i] < 0) {
-                                const uint32_t code = ~static_cast<uint32_t>(node.child[i]);
-                                pre((code >> 3) * 4, code & 7u);
-                            }
-                            Entry e{node.child[i], tn[i]};
-                            int j = count++;
-                            while (j > 0 && hit[j - 1].t < e.t) {  // descending
-                                hit[j] = hit[j - 1];
-                                --j;
-                            }
-                            hit[j] = e;
-                        }
-                    }
-                    assert(sp + count - 1 <= StackSize && "deeper than the build allows (MaxDepth)");
-                    for (int i = 0; i < count - 1; ++i) {
-                        stack[sp++] = hit[i];
-                    }
-                    ref = hit[count - 1].ref;
-                    continue;
-                }
-            } else {
-                const uint32_t code = ~static_cast<uint32_t>(ref);
-                const uint32_t leaf = code >> 3;
-                const int mask = lanes.Test(&leaves[leaf].bounds[0][0], 4, tmax, tn);
-                if constexpr (Count) {
-                    ++counters->leaves;
-                }
-                for (int i = 0; i < 4; ++i) {
-                    if ((mask & (1 << i)) && tn[i] <= tmax) {
-                        if constexpr (Count) {
-                            ++counters->primitives;
-                        }
-                        if (fn(leaf * 4 + static_cast<uint32_t>(i), tmax)) {
-                            return true;
-                        }
-                    }
-                }
-            }
-            // Pop the next entry still within reach.
-            for (;;) {
-                if (sp == 0) {
-                    return false;
-                }
-                const Entry& e = stack[--sp];
-                if (e.t <= tmax) {
-                    ref = e.ref;
-                    break;
-                }
-            }
-        }
+        return TraverseBVH8<BVHDetail::RayLanes, Count>(*this, ray, tmax, fn, pre, counters);
     }
 }

@@ -7,10 +7,13 @@ add_library(CSC8503World STATIC
     GameObject.cpp
     GameWorld.cpp
     ObjectRaycast.cpp
+    RayQueryPath.cpp
     Transform.cpp
     WorldBounds.cpp
     WorldBVH.cpp
     WorldBVHQuery.cpp
+    WorldBVHQueryAVX2.cpp
+    WorldBVHQueryAVX512.cpp
 )
 target_include_directories(CSC8503World PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # GameWorld::RaycastClosestBatch (std::jthread)

@@ -39,6 +39,34 @@
 namespace NCL::CSC8503 {
     class GameObject;
 
+    namespace WorldBVHDetail {
+        // What a leaf test needs of one slot's object, copied from it whenever it changes (applied
+        // by Update()), stored in slot order next to the tree so that a test reads one cache line
+        // instead of the object, its Transform and its volume: the volume's plain shape, and the
+        // filtered values, refreshed at once by RefreshFilters: the active flag and the layer as
+        // one mask (0 when inactive) and the world ID for tie-breaking. The ignore list compares
+        // the object pointer.
+        struct alignas(64) SlotShape {
+            PlainShape shape;
+            GameObject* object = nullptr;  // nullptr for padding or removed
+            uint32_t filterBits = 0;  // LayerBit(layer) when active, else 0
+            int32_t worldID = -1;
+        };
+        static_assert(sizeof(SlotShape) == 64, "one cache line per slot");
+
+        // Copies the object's filtered values (active flag and layer, world ID) into its slot.
+        void CopyFilters(const GameObject& o, SlotShape& s);
+
+        // What a query reads, for the per-instruction-set query paths (RayQueryPath.h).
+        struct QueryData {
+            const BVH8* mainTree;
+            const SlotShape* mainSlots;
+            const BVH8* deltaTree;
+            const SlotShape* deltaShapes;
+            std::span<GameObject* const> always;
+        };
+    }
+
     class WorldBVH {
     public:
         struct Stats {
@@ -99,22 +127,8 @@ namespace NCL::CSC8503 {
         };
         static_assert(sizeof(Tracking) == 4, "one word per object");
 
-        // What a leaf test needs of one slot's object, copied from it whenever it changes (applied
-        // by Update()), stored in slot order next to the tree so that a test reads one cache line
-        // instead of the object, its Transform and its volume: the volume's plain shape, and the
-        // filtered values, refreshed at once by RefreshFilters: the active flag and the layer as
-        // one mask (0 when inactive) and the world ID for tie-breaking. The ignore list compares
-        // the object pointer.
-        struct alignas(64) SlotShape {
-            PlainShape shape;
-            GameObject* object = nullptr;  // nullptr for padding or removed
-            uint32_t filterBits = 0;  // LayerBit(layer) when active, else 0
-            int32_t worldID = -1;
-        };
-        static_assert(sizeof(SlotShape) == 64, "one cache line per slot");
-        static void CopyFilters(const GameObject& o, SlotShape& s);
+        using SlotShape = WorldBVHDetail::SlotShape;
         static SlotShape MakeSlot(const GameObject& o);
-        static bool TestSlot(const Ray& r, const SlotShape& s, RayCollision& c, bool hitFromInside);
 
         Tracking& Track(const GameObject& o);
         void FullRebuild(std::span<const std::unique_ptr<GameObject>> objects);
@@ -124,12 +138,7 @@ namespace NCL::CSC8503 {
         void PushDelta(GameObject& o);
         void PushAlways(GameObject& o);
 
-        // Walks every slot the ray may hit, calling visit(slot, tmax) (returns true to stop).
-        template <class VisitFn>
-        bool Visit(const Ray& r, float& tmax, VisitFn&& visit) const;
-        // The one traversal of every query: filters, tests and hands hits to the collector.
-        template <class Collector>
-        void Collect(const Ray& r, const RaycastSettings& settings, Collector& collector) const;
+        WorldBVHDetail::QueryData Data() const;
 
         std::vector<Tracking> tracking;  // by world handle
         BVH8 mainTree;

@@ -3,6 +3,7 @@ ncl_add_test_area(WorldTests
     GameWorldTests.cpp
     LayerFilterTests.cpp
     RayCollectorsTests.cpp
+    RayQueryPathTests.cpp
     MouseRayPickTests.cpp
     TransformTests.cpp
     TutorialRaycastTests.cpp

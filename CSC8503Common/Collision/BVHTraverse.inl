@@ -1,0 +1,118 @@
+// BVH8's traversal loop, written once and compiled once per instruction set. No include guard on
+// purpose: BVH.h includes it into NCL::CSC8503 (the portable traversal, BVH8::Traverse), and each
+// of the world query's instruction-set files (CSC8503Common/World/WorldBVHQuery*.cpp) includes it
+// again into a namespace of its own inside a target region, so that the loop and everything
+// inlined into it is compiled for that instruction set without touching the inline functions
+// other files share (RayQueryPath.h).
+//
+// Lanes is the instruction set's slab test of one ray:
+//   explicit Lanes(const BVHRay&);
+//   uint32_t TestNode(const BVH8::Node&, float tmax, float tNear[8]) const;  // bit i: lane i passed
+//   uint32_t TestLeaf(const BVH8::Leaf&, float tmax, float tNear[4]) const;
+// with the contract of BVHDetail::RayLanes::Test (entry distance in tNear, 32-byte aligned).
+
+// Starts loading a child (node or leaf block) into the cache.
+inline void BVH8PrefetchChild(const BVH8& bvh, int32_t ref) {
+#if NCL_BVH_SSE2
+    const char* p = ref >= 0 ? reinterpret_cast<const char*>(bvh.NodeData() + static_cast<uint32_t>(ref))
+                             : reinterpret_cast<const char*>(bvh.LeafData() + ((~static_cast<uint32_t>(ref)) >> 3));
+    _mm_prefetch(p, _MM_HINT_T0);
+    _mm_prefetch(p + 64, _MM_HINT_T0);
+    if (ref >= 0) {
+        for (size_t line = 2; line * 64 < sizeof(BVH8::Node); ++line) {
+            _mm_prefetch(p + 64 * line, _MM_HINT_T0);
+        }
+    }
+#else
+    (void)bvh, (void)ref;
+#endif
+}
+
+// BVH8::Traverse's contract (BVH.h); counters may be null unless Count.
+template <class Lanes, bool Count, class Fn, class Pre>
+bool TraverseBVH8(const BVH8& bvh, const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre,
+                  BVH8::TraversalCounters* counters) {
+    if (bvh.IsEmpty()) {
+        return false;
+    }
+    constexpr uint32_t Width = BVH8::NodeWidth;
+    struct Entry {
+        int32_t ref;
+        float t;
+    };
+    // Depth is capped at build time (MaxDepth); each level leaves at most NodeWidth - 1 entries.
+    constexpr int StackSize = (Width - 1) * BVH8::MaxDepth + 8;
+    Entry stack[StackSize];
+    int sp = 0;
+    const Lanes lanes(ray);
+    const BVH8::Node* const nodes = bvh.NodeData();
+    const BVH8::Leaf* const leaves = bvh.LeafData();
+    alignas(32) float tn[Width];
+    int32_t ref = 0;
+    for (;;) {
+        if (ref >= 0) {
+            const BVH8::Node& node = nodes[static_cast<uint32_t>(ref)];
+            if constexpr (Count) {
+                ++counters->nodes;
+            }
+            uint32_t mask = lanes.TestNode(node, tmax, tn);
+            if (mask != 0) {
+                // Near child first: gather the passed lanes, sort by entry, push the farther ones
+                // farthest first and descend into the nearest.
+                Entry hit[Width];
+                int count = 0;
+                for (; mask != 0; mask &= mask - 1) {
+                    const uint32_t i = static_cast<uint32_t>(__builtin_ctz(mask));
+                    const int32_t child = node.child[i];
+                    (BVH8PrefetchChild)(bvh, child);  // parenthesised: no ADL, this namespace's copy
+                    if (child < 0) {
+                        const uint32_t code = ~static_cast<uint32_t>(child);
+                        pre((code >> 3) * 4, code & 7u);
+                    }
+                    const Entry e{child, tn[i]};
+                    int j = count++;
+                    while (j > 0 && hit[j - 1].t < e.t) {  // descending
+                        hit[j] = hit[j - 1];
+                        --j;
+                    }
+                    hit[j] = e;
+                }
+                assert(sp + count - 1 <= StackSize && "deeper than the build allows (MaxDepth)");
+                for (int i = 0; i < count - 1; ++i) {
+                    stack[sp++] = hit[i];
+                }
+                ref = hit[count - 1].ref;
+                continue;
+            }
+        } else {
+            const uint32_t code = ~static_cast<uint32_t>(ref);
+            const uint32_t leaf = code >> 3;
+            uint32_t mask = lanes.TestLeaf(leaves[leaf], tmax, tn);
+            if constexpr (Count) {
+                ++counters->leaves;
+            }
+            for (; mask != 0; mask &= mask - 1) {
+                const uint32_t i = static_cast<uint32_t>(__builtin_ctz(mask));
+                if (tn[i] <= tmax) {  // tmax may have shrunk since the block was tested
+                    if constexpr (Count) {
+                        ++counters->primitives;
+                    }
+                    if (fn(leaf * 4 + i, tmax)) {
+                        return true;
+                    }
+                }
+            }
+        }
+        // Pop the next entry still within reach.
+        for (;;) {
+            if (sp == 0) {
+                return false;
+            }
+            const Entry& e = stack[--sp];
+            if (e.t <= tmax) {
+                ref = e.ref;
+                break;
+            }
+        }
+    }
+}

@@ -1,0 +1,95 @@
+// WorldBVH's queries, compiled once per instruction set (WorldBVHQueryPaths.h). No include guard:
+// each path's file includes it into a namespace of its own, inside its target region, after
+// defining `Lanes` (BVHTraverse.inl's node and leaf tests) and including BVHTraverse.inl there.
+// Names used unqualified: WorldBVHDetail's SlotShape and QueryData, the collectors.
+
+// As CollisionDetection::RayIntersection(r, object, ...) on the object the copy was taken from.
+inline bool TestSlot(const Ray& r, const WorldBVHDetail::SlotShape& s, RayCollision& c, bool hitFromInside) {
+    if (s.shape.kind == PlainShape::Live) {
+        const CollisionVolume* v = s.object->GetBoundingVolume();
+        if (!v || !v->Raycast(r, s.object->GetConstTransform(), c, hitFromInside)) {
+            return false;
+        }
+    } else if (!CollisionDetection::RayPlainShapeIntersection(r, s.shape, c, hitFromInside)) {
+        return false;
+    }
+    c.node = s.object;
+    return true;
+}
+
+// Walks every slot the ray may hit, calling visit(slot, tmax) (returns true to stop).
+template <class VisitFn>
+bool Visit(const WorldBVHDetail::QueryData& d, const Ray& r, float& tmax, VisitFn&& visit) {
+    for (GameObject* o : d.always) {
+        WorldBVHDetail::SlotShape s;
+        s.shape.kind = PlainShape::Live;
+        s.object = o;
+        WorldBVHDetail::CopyFilters(*o, s);
+        if (visit(s, tmax)) {
+            return true;
+        }
+    }
+    const BVHRay br = PrepareWorldRay(r);
+    auto onSlot = [&](const WorldBVHDetail::SlotShape* slots) {
+        return [&visit, slots](uint32_t slot, float& t) {
+            const WorldBVHDetail::SlotShape& s = slots[slot];
+            return s.shape.kind != PlainShape::None && visit(s, t);
+        };
+    };
+    auto pre = [](const WorldBVHDetail::SlotShape* slots) {
+        return [slots](uint32_t first, uint32_t count) {
+#if NCL_BVH_SSE2
+            for (uint32_t i = 0; i < count; ++i) {
+                _mm_prefetch(reinterpret_cast<const char*>(&slots[first + i]), _MM_HINT_T0);
+            }
+#else
+            (void)slots, (void)first, (void)count;
+#endif
+        };
+    };
+    // Parenthesised: argument-dependent lookup would also find NCL::CSC8503's copy (BVH.h), which
+    // is compiled for the baseline; this must be the copy of the enclosing namespace.
+    return (TraverseBVH8<Lanes, false>)(*d.deltaTree, br, tmax, onSlot(d.deltaShapes), pre(d.deltaShapes), nullptr) ||
+           (TraverseBVH8<Lanes, false>)(*d.mainTree, br, tmax, onSlot(d.mainSlots), pre(d.mainSlots), nullptr);
+}
+
+// The one traversal of every query: filters, tests and hands hits to the collector.
+template <class Collector>
+void Collect(const WorldBVHDetail::QueryData& d, const Ray& r, const RaycastSettings& settings, Collector& collector) {
+    const RayQueryFilter filter(settings);
+    float tmax = collector.EarlyOutDistance();
+    Visit(d, r, tmax, [&](const WorldBVHDetail::SlotShape& s, float& t) {
+        RayCollision c;
+        c.rayDistance = t;  // seeded with the distance still wanted, as the exhaustive loop
+        if (!filter.Passes(s.filterBits, s.object) || !TestSlot(r, s, c, settings.hitFromInside)) {
+            return false;
+        }
+        collector.AddHit(c, s.worldID);
+        t = collector.EarlyOutDistance();
+        return collector.ShouldEarlyOut();
+    });
+}
+
+bool Closest(const WorldBVHDetail::QueryData& d, const Ray& r, const RaycastSettings& settings, RayCollision& closest) {
+    ClosestHitCollector collector(settings.maxDistance);
+    Collect(d, r, settings, collector);
+    if (collector.HadHit()) {
+        closest = collector.Hit();
+    }
+    return collector.HadHit();
+}
+
+bool Any(const WorldBVHDetail::QueryData& d, const Ray& r, const RaycastSettings& settings, RayCollision& hit) {
+    AnyHitCollector collector(settings.maxDistance);
+    Collect(d, r, settings, collector);
+    if (collector.HadHit()) {
+        hit = collector.Hit();
+    }
+    return collector.HadHit();
+}
+
+void All(const WorldBVHDetail::QueryData& d, const Ray& r, const RaycastSettings& settings, std::vector<RayCollision>& hits) {
+    AllHitCollector collector(settings.maxDistance);
+    Collect(d, r, settings, collector);
+    collector.AppendSorted(hits);
+}

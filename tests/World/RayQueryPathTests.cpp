@@ -1,0 +1,114 @@
+// Every instruction-set path of the world query (RayQueryPath.h) on the same rays: each must give
+// exactly what the baseline gives (object, distance, point and normal, bit for bit, for closest,
+// any and all hits) and what brute force gives, over worlds deep enough that the tree has several
+// levels and a delta tree.
+#include "WorldRaycastPropertySupport.h"
+
+#include "RayQueryPath.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+namespace RayQueryPathTests {
+    using namespace WorldRaycastPropertySupport;
+    using NCL::CSC8503::ActiveRayQueryPath;
+    using NCL::CSC8503::RayQueryPath;
+    using NCL::CSC8503::RayQueryPathAvailable;
+    using NCL::CSC8503::RayQueryPathName;
+    using NCL::CSC8503::SetRayQueryPath;
+
+    constexpr RayQueryPath AllPaths[] = {RayQueryPath::Baseline, RayQueryPath::AVX2, RayQueryPath::AVX512};
+
+    bool SameBits(const RayCollision& a, const RayCollision& b) {
+        return a.node == b.node && std::memcmp(&a.rayDistance, &b.rayDistance, sizeof(float)) == 0 &&
+               std::memcmp(&a.collidedAt, &b.collidedAt, sizeof(a.collidedAt)) == 0 &&
+               std::memcmp(&a.normal, &b.normal, sizeof(a.normal)) == 0;
+    }
+
+    // Restores the path chosen at start when a test ends, pass or fail.
+    struct RestorePath {
+        RayQueryPath initial = ActiveRayQueryPath();
+        ~RestorePath() { SetRayQueryPath(initial); }
+    };
+
+    TEST(RayQueryPath, EveryPathTheCpuSupportsIsCompiledIn) {
+        EXPECT_TRUE(RayQueryPathAvailable(RayQueryPath::Baseline));
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
+        // A build that lost its AVX paths would pass every other test on the baseline alone.
+        EXPECT_EQ(RayQueryPathAvailable(RayQueryPath::AVX2), __builtin_cpu_supports("avx2") != 0);
+        const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                            __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
+        EXPECT_EQ(RayQueryPathAvailable(RayQueryPath::AVX512), avx512);
+#endif
+        const RestorePath restore;
+        for (RayQueryPath p : AllPaths) {
+            EXPECT_EQ(SetRayQueryPath(p), RayQueryPathAvailable(p)) << RayQueryPathName(p);
+            if (RayQueryPathAvailable(p)) {
+                EXPECT_EQ(ActiveRayQueryPath(), p);
+            }
+        }
+    }
+
+    TEST(RayQueryPath, EveryPathGivesTheBaselinesAnswersBitForBit) {
+        const RestorePath restore;
+        std::vector<RayQueryPath> paths;
+        for (RayQueryPath p : AllPaths) {
+            if (RayQueryPathAvailable(p)) {
+                paths.push_back(p);
+            }
+        }
+        RecordProperty("paths", static_cast<int>(paths.size()));
+        int hits = 0;
+        for (unsigned seed : {7001u, 7002u, 7003u}) {
+            RandomWorld w(seed, 1500);
+            // Queried once so that the main tree is built, then more objects: they go to the delta tree.
+            RayCollision unused;
+            w.world.RaycastClosest(Ray(Vector3(0, 0, 0), Vector3(1, 0, 0)), unused, RaycastSettings{});
+            std::mt19937 rng(seed);
+            for (int i = 0; i < 40; ++i) {
+                w.world.AddGameObject(Make(RandomRecipe(rng)));
+                w.centres.push_back(w.world.GetObjects().back()->GetTransform().GetPosition());
+            }
+            for (int i = 0; i < 700; ++i) {
+                const Case c = RandomCase(w, rng);
+                RayCollision baseClosest, baseAny;
+                std::vector<RayCollision> baseAll;
+                bool baseFound = false, baseAnyFound = false;
+                for (size_t k = 0; k < paths.size(); ++k) {
+                    ASSERT_TRUE(SetRayQueryPath(paths[k]));
+                    RayCollision closest, any;
+                    std::vector<RayCollision> all;
+                    const bool found = w.world.RaycastClosest(c.ray, closest, c.settings);
+                    const bool anyFound = w.world.RaycastAny(c.ray, any, c.settings);
+                    w.world.RaycastAll(c.ray, all, c.settings);
+                    const char* name = RayQueryPathName(paths[k]);
+                    ASSERT_EQ(found, !c.expected.empty()) << name << ": " << c.Describe();
+                    if (found) {
+                        ASSERT_TRUE(SameHit(closest, c.expected.front())) << name << ": " << c.Describe();
+                    }
+                    ASSERT_EQ(all.size(), c.expected.size()) << name << ": " << c.Describe();
+                    if (k == 0) {
+                        baseFound = found, baseAnyFound = anyFound;
+                        baseClosest = closest, baseAny = any, baseAll = all;
+                        hits += found;
+                        continue;
+                    }
+                    ASSERT_EQ(found, baseFound) << name;
+                    ASSERT_EQ(anyFound, baseAnyFound) << name;
+                    if (found) {
+                        ASSERT_TRUE(SameBits(closest, baseClosest)) << name << ": " << c.Describe();
+                    }
+                    if (anyFound) {
+                        ASSERT_TRUE(SameBits(any, baseAny)) << name << " (any hit): " << c.Describe();
+                    }
+                    for (size_t h = 0; h < all.size(); ++h) {
+                        ASSERT_TRUE(SameBits(all[h], baseAll[h])) << name << " (all hits, #" << h << "): " << c.Describe();
+                    }
+                }
+            }
+        }
+        EXPECT_GT(hits, 700);  // the cases must exercise hits, not only misses
+        RecordProperty("closest_hits", hits);
+    }
+}
