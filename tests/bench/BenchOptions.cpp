@@ -27,8 +27,8 @@ namespace {
             "  --seed N            scene and ray seed\n"
             "  --mismatches K      print the first K disagreeing rays of each pair (to stderr)\n"
             "  --skip LIST         leave engines out: exhaustive, batch, bullet, embree (triangles),\n"
-            "                      embree-user (user geometry, every row), mesh (the triangle-mesh scenes)\n"
-            "                      (comma separated)\n"
+            "                      embree-user (user geometry, every row), mesh (the triangle-mesh scenes),\n"
+            "                      paths (ours with the avx2 and baseline query paths forced) (comma separated)\n"
             "  --mesh-triangles N  triangles of the generated mesh scene (default 262k; the torus scene is\n"
             "                      Assets/Meshes/torus.obj)\n"
             "  --quick             smoke run: 1k objects, 2k rays, 160x90 camera, one pass, an 8k-triangle generated\n"
@@ -106,7 +106,8 @@ std::optional<Options> RaycastBench::ParseOptions(int argc, char** argv) {
                 for (std::string item; std::getline(list, item, ',');) {
                     bool* flag = item == "exhaustive" ? &o.skipExhaustive : item == "batch" ? &o.skipBatch
                                : item == "bullet" ? &o.skipBullet : item == "embree" ? &o.skipEmbree
-                               : item == "embree-user" ? &o.skipEmbreeUser : item == "mesh" ? &o.skipMesh : nullptr;
+                               : item == "embree-user" ? &o.skipEmbreeUser : item == "mesh" ? &o.skipMesh
+                               : item == "paths" ? &o.skipPaths : nullptr;
                     if (!flag) {
                         std::fprintf(stderr, "raycast-bench: --skip: unknown engine '%s'\n", item.c_str());
                         return std::nullopt;

@@ -6,7 +6,8 @@
 
 namespace RaycastBench {
     const char* const engineNames[EngineCount] = {
-        "exhaustive loop", "ours RaycastClosest", "ours batch, 1 thread", "ours batch, 2 threads", "Bullet",
+        "exhaustive loop", "ours RaycastClosest", "ours RaycastClosest, avx2 path forced",
+        "ours RaycastClosest, baseline (SSE2) path forced", "ours batch, 1 thread", "ours batch, 2 threads", "Bullet",
         "Embree triangles + point spheres, rtcIntersect1",
         "Embree user geometry, medium, rtcIntersect1", "Embree user geometry, high, rtcIntersect1",
         "Embree user geometry, medium, rtcIntersect8", "Embree user geometry, high, rtcIntersect8",
@@ -15,11 +16,13 @@ namespace RaycastBench {
                                               "Bullet vs Embree triangles", "batch 1 thread vs ours", "batch 2 threads vs ours",
                                               "ours vs Embree user, medium", "ours vs Embree user, high",
                                               "ours vs Embree user, medium, 8-ray packets", "ours vs Embree user, high, 8-ray packets",
-                                              "ours vs Embree user, medium, 16-ray packets", "ours vs Embree user, high, 16-ray packets"};
+                                              "ours vs Embree user, medium, 16-ray packets", "ours vs Embree user, high, 16-ray packets",
+                                              "avx2 path vs ours", "baseline path vs ours"};
     const EngineId pairs[PairCount][2] = {{Ours, Exhaustive}, {Ours, Bullet}, {Ours, Embree},
                                           {Bullet, Embree}, {Batch1, Ours}, {Batch2, Ours},
                                           {Ours, UserMedium}, {Ours, UserHigh}, {Ours, UserMedium8},
-                                          {Ours, UserHigh8}, {Ours, UserMedium16}, {Ours, UserHigh16}};
+                                          {Ours, UserHigh8}, {Ours, UserMedium16}, {Ours, UserHigh16},
+                                          {OursAVX2, Ours}, {OursBaseline, Ours}};
 
     std::string Fixed(double v, int digits) {
         char buf[64];

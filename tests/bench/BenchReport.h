@@ -9,10 +9,12 @@
 #include <vector>
 
 namespace RaycastBench {
+    // Ours runs the query path the CPU's best (RayQueryPath.h); OursAVX2 and OursBaseline force
+    // the others on the same world (rows left out when they are the best or not available).
     // Embree: today's triangles + point spheres row, then the user-geometry engine (one analytic
     // primitive per object) at medium and high quality, per ray and in 8- and 16-ray packets.
     enum EngineId {
-        Exhaustive, Ours, Batch1, Batch2, Bullet, Embree,
+        Exhaustive, Ours, OursAVX2, OursBaseline, Batch1, Batch2, Bullet, Embree,
         UserMedium, UserHigh, UserMedium8, UserHigh8, UserMedium16, UserHigh16, EngineCount
     };
     extern const char* const engineNames[EngineCount];
@@ -41,7 +43,7 @@ namespace RaycastBench {
         Answers answers[2];
     };
 
-    inline constexpr int PairCount = 12;
+    inline constexpr int PairCount = 14;
     extern const char* const pairNames[PairCount];
     extern const EngineId pairs[PairCount][2];
     // Pairs that must agree exactly: same object and bit-equal distance on every ray.

@@ -10,6 +10,7 @@
 #include "BenchTiming.h"
 #include "Engines.h"
 #include "MeshBench.h"
+#include "RayQueryPath.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +24,11 @@
 #include <vector>
 
 using namespace RaycastBench;
+using NCL::CSC8503::ActiveRayQueryPath;
+using NCL::CSC8503::RayQueryPath;
+using NCL::CSC8503::RayQueryPathAvailable;
+using NCL::CSC8503::RayQueryPathName;
+using NCL::CSC8503::SetRayQueryPath;
 
 namespace {
     // Ray counts by engine and scene size: every ray, except for the exhaustive loop (small scenes
@@ -135,6 +141,10 @@ int main(int argc, char** argv) {
                 o.embreeTiles ? "4x2 (4x4) pixel tiles" : "8 (16) neighbouring pixels of one row");
     std::printf("CPU time: one clock read costs %.0f ns of it here, taken off each pass.\n",
                 CpuClockOverheadSeconds() * 1e9);
+    // The path the world query chose at start (RayQueryPath.h; NCL_RAY_QUERY_PATH can force one).
+    const RayQueryPath bestPath = ActiveRayQueryPath();
+    std::printf("World query path: %s (the forced-path rows run the others on the same world).\n",
+                RayQueryPathName(bestPath));
     const bool avx512 = CpuHasAvx512();
     if (!avx512) {
         std::printf("No AVX-512F on this CPU: the rtcIntersect16 rows are skipped.\n");
@@ -179,6 +189,8 @@ int main(int argc, char** argv) {
         }
 
         OursEngine ours;
+        // A forced-path row is worth a row only when it is not the path the Ours row takes.
+        auto forcedAvailable = [&](RayQueryPath p) { return p != bestPath && RayQueryPathAvailable(p); };
         std::unique_ptr<Engine> bullet, embree;
         std::unique_ptr<EmbreeUserEngine> user[2];  // medium, high
         r.runs[Ours].build = ours.Build(objects);
@@ -192,6 +204,8 @@ int main(int argc, char** argv) {
         }
         r.runs[Exhaustive].available = !o.skipExhaustive;
         r.runs[Ours].available = true;
+        r.runs[OursAVX2].available = !o.skipPaths && forcedAvailable(RayQueryPath::AVX2);
+        r.runs[OursBaseline].available = !o.skipPaths && forcedAvailable(RayQueryPath::Baseline);
         r.runs[Batch1].available = r.runs[Batch2].available = OursEngine::HasBatch() && !o.skipBatch;
         r.runs[Bullet].available = bullet != nullptr;
         r.runs[Embree].available = embree != nullptr;
@@ -214,6 +228,7 @@ int main(int argc, char** argv) {
         auto configure = [&](int e, int set, bool wholeRows) -> Engine* {
             ours.SetMode(e == Exhaustive ? OursMode::Exhaustive : e == Batch1 ? OursMode::Batch1
                          : e == Batch2 ? OursMode::Batch2 : OursMode::Closest);
+            SetRayQueryPath(e == OursAVX2 ? RayQueryPath::AVX2 : e == OursBaseline ? RayQueryPath::Baseline : bestPath);
             if (IsUser(e)) {
                 EmbreeUserEngine& u = *user[BuildOf(e) - UserMedium];
                 u.SetCast(CastOf(e));
