@@ -129,12 +129,27 @@ void GameWorld::RaycastClosestBatch(std::span<const Ray> rays, std::span<RayColl
     assert(out.size() >= rays.size() && hit.size() >= rays.size());
     const size_t n = std::min({rays.size(), out.size(), hit.size()});
     EnsureAccelerationStructure();
+    // Runs of PacketRays consecutive rays go to the packet query (one traversal when they are
+    // coherent, such as a tile of camera rays; WorldBVH::ClosestPacket); a run holding an invalid
+    // ray, and the tail, go one ray at a time.
+    const bool packets = settings.maxDistance >= 0.0f;
     auto run = [&](size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i) {
+        size_t i = begin;
+        for (; packets && i + WorldBVH::PacketRays <= end; i += WorldBVH::PacketRays) {
+            const std::span<const Ray> group = rays.subspan(i, WorldBVH::PacketRays);
+            if (std::all_of(group.begin(), group.end(), [](const Ray& r) { return r.IsValid(); })) {
+                accel.ClosestPacket(group, settings, &out[i], &hit[i]);
+            } else {
+                for (size_t k = i; k < i + WorldBVH::PacketRays; ++k) {
+                    hit[k] = RaycastClosest(rays[k], out[k], settings) ? 1 : 0;
+                }
+            }
+        }
+        for (; i < end; ++i) {
             hit[i] = RaycastClosest(rays[i], out[i], settings) ? 1 : 0;
         }
     };
-    constexpr size_t Chunk = 256;
+    constexpr size_t Chunk = 256;  // a multiple of PacketRays
     size_t workers = threads > 0 ? static_cast<size_t>(threads) : std::max(1u, std::thread::hardware_concurrency());
     workers = std::min(workers, (n + Chunk - 1) / Chunk);
     if (n < 1024 || workers <= 1) {
@@ -158,6 +173,43 @@ void GameWorld::RaycastClosestBatch(std::span<const Ray> rays, std::span<RayColl
         pool.emplace_back(work);
     }
     work();
+}
+
+void GameWorld::RaycastPixels(const Camera& camera, const NCL::Maths::Vector2& screenSize, int x0, int y0, int width, int height,
+                              std::span<RayCollision> out, std::span<uint8_t> hit, const RaycastSettings& settings,
+                              int threads) const {
+    const size_t n = width > 0 && height > 0 ? static_cast<size_t>(width) * static_cast<size_t>(height) : 0;
+    assert(out.size() >= n && hit.size() >= n);
+    if (n == 0 || out.size() < n || hit.size() < n) {
+        return;
+    }
+    // The rays in 4x4 tiles (PacketRays), tile after tile; answered as a batch, then put back in
+    // row order. Partial tiles at the right and bottom edges keep the order within the rectangle.
+    static_assert(WorldBVH::PacketRays == 16, "4x4 tiles");
+    std::vector<Ray> rays;
+    std::vector<size_t> index;  // row-major position of each ray
+    rays.reserve(n);
+    index.reserve(n);
+    for (int ty = 0; ty < height; ty += 4) {
+        for (int tx = 0; tx < width; tx += 4) {
+            for (int y = ty; y < std::min(height, ty + 4); ++y) {
+                for (int x = tx; x < std::min(width, tx + 4); ++x) {
+                    const NCL::Maths::Vector2 pixel(static_cast<float>(x0 + x) + 0.5f, static_cast<float>(y0 + y) + 0.5f);
+                    rays.push_back(CollisionDetection::BuildRayFromMouse(camera, pixel, screenSize));
+                    index.push_back(static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x));
+                }
+            }
+        }
+    }
+    std::vector<RayCollision> tiledOut(n);
+    std::vector<uint8_t> tiledHit(n);
+    RaycastClosestBatch(rays, tiledOut, tiledHit, settings, threads);
+    for (size_t i = 0; i < n; ++i) {
+        hit[index[i]] = tiledHit[i];
+        if (tiledHit[i]) {
+            out[index[i]] = tiledOut[i];
+        }
+    }
 }
 
 size_t GameWorld::RaycastExhaustive(const Ray& r, const RaycastSettings& settings, RaycastMode mode,

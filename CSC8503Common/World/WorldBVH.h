@@ -111,6 +111,13 @@ namespace NCL::CSC8503 {
         bool Any(const Ray& r, const RaycastSettings& settings, RayCollision& hit) const;
         // Appends every hit, sorted by (distance, world ID).
         void All(const Ray& r, const RaycastSettings& settings, std::vector<RayCollision>& hits) const;
+        // Closest for each of up to PacketRays rays, all valid, at once: one traversal for the
+        // packet when the rays are coherent (the same direction signs, within 0.05 rad of each
+        // other), else one at a time; the answers are Closest's bit for bit either way
+        // (WorldBVHPacket.inl). hit[i] is 1 or 0; out[i] is written only on a hit.
+        static constexpr size_t PacketRays = 16;
+        void ClosestPacket(std::span<const Ray> rays, const RaycastSettings& settings, RayCollision* out,
+                           uint8_t* hit) const;
 
         Stats GetStats() const;
 

@@ -36,10 +36,12 @@ WorldBVHDetail::QueryData WorldBVH::Data() const {
 namespace NCL::CSC8503::WorldQueryBaseline {
     using Lanes = BVHDetail::RayLanes;
 #include "WorldBVHQuery.inl"
+#include "WorldBVHPacket.inl"
 }
 
 const WorldBVHDetail::QueryPathFunctions WorldBVHDetail::BaselinePath{
-    &WorldQueryBaseline::Closest, &WorldQueryBaseline::Any, &WorldQueryBaseline::All};
+    &WorldQueryBaseline::Closest, &WorldQueryBaseline::Any, &WorldQueryBaseline::All,
+    &WorldQueryBaseline::ClosestPacket};
 
 bool WorldBVH::Closest(const Ray& r, const RaycastSettings& settings, RayCollision& closest) const {
     return WorldBVHDetail::ActiveQueryPath().closest(Data(), r, settings, closest);
@@ -51,4 +53,9 @@ bool WorldBVH::Any(const Ray& r, const RaycastSettings& settings, RayCollision& 
 
 void WorldBVH::All(const Ray& r, const RaycastSettings& settings, std::vector<RayCollision>& hits) const {
     WorldBVHDetail::ActiveQueryPath().all(Data(), r, settings, hits);
+}
+
+void WorldBVH::ClosestPacket(std::span<const Ray> rays, const RaycastSettings& settings, RayCollision* out,
+                             uint8_t* hit) const {
+    WorldBVHDetail::ActiveQueryPath().closestPacket(Data(), rays.data(), static_cast<int>(rays.size()), settings, out, hit);
 }

@@ -24,6 +24,7 @@ namespace NCL::CSC8503::WorldQueryAVX2 {
 #include "WorldBVHQueryLanes8.inl"
 #include "BVHTraverse.inl"
 #include "WorldBVHQuery.inl"
+#include "WorldBVHPacket.inl"
 }
 
 #if defined(__clang__)
@@ -33,5 +34,5 @@ namespace NCL::CSC8503::WorldQueryAVX2 {
 #endif
 
 const NCL::CSC8503::WorldBVHDetail::QueryPathFunctions NCL::CSC8503::WorldBVHDetail::AVX2Path{
-    &WorldQueryAVX2::Closest, &WorldQueryAVX2::Any, &WorldQueryAVX2::All};
+    &WorldQueryAVX2::Closest, &WorldQueryAVX2::Any, &WorldQueryAVX2::All, &WorldQueryAVX2::ClosestPacket};
 #endif

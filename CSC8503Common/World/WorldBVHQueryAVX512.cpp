@@ -24,6 +24,7 @@ namespace NCL::CSC8503::WorldQueryAVX512 {
 #include "WorldBVHQueryLanes8.inl"
 #include "BVHTraverse.inl"
 #include "WorldBVHQuery.inl"
+#include "WorldBVHPacket.inl"
 }
 
 #if defined(__clang__)
@@ -33,5 +34,5 @@ namespace NCL::CSC8503::WorldQueryAVX512 {
 #endif
 
 const NCL::CSC8503::WorldBVHDetail::QueryPathFunctions NCL::CSC8503::WorldBVHDetail::AVX512Path{
-    &WorldQueryAVX512::Closest, &WorldQueryAVX512::Any, &WorldQueryAVX512::All};
+    &WorldQueryAVX512::Closest, &WorldQueryAVX512::Any, &WorldQueryAVX512::All, &WorldQueryAVX512::ClosestPacket};
 #endif

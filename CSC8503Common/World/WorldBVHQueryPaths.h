@@ -11,6 +11,10 @@
 #include "RayQueryPath.h"
 #include "WorldBVH.h"
 
+#include <cstdint>
+#include <new>
+#include <optional>
+#include <type_traits>
 #include <vector>
 
 #if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
@@ -24,6 +28,8 @@ namespace NCL::CSC8503::WorldBVHDetail {
         bool (*closest)(const QueryData&, const Ray&, const RaycastSettings&, RayCollision&);
         bool (*any)(const QueryData&, const Ray&, const RaycastSettings&, RayCollision&);
         void (*all)(const QueryData&, const Ray&, const RaycastSettings&, std::vector<RayCollision>&);
+        // Closest for rays[0..count), count <= 16 (WorldBVHPacket.inl).
+        void (*closestPacket)(const QueryData&, const Ray*, int, const RaycastSettings&, RayCollision*, uint8_t*);
     };
     extern const QueryPathFunctions BaselinePath;
 #if NCL_RAY_QUERY_X86_PATHS

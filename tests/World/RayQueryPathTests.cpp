@@ -4,6 +4,8 @@
 // levels and a delta tree.
 #include "WorldRaycastPropertySupport.h"
 
+#include "Camera.h"
+#include "CollisionDetection.h"
 #include "RayQueryPath.h"
 
 #include <gtest/gtest.h>
@@ -110,5 +112,77 @@ namespace RayQueryPathTests {
         }
         EXPECT_GT(hits, 700);  // the cases must exercise hits, not only misses
         RecordProperty("closest_hits", hits);
+    }
+
+    // The packet query (RaycastClosestBatch's runs of 16, RaycastPixels' 4x4 tiles) against
+    // RaycastClosest one ray at a time, on every path: camera rays (coherent: one traversal per
+    // packet), a few of them replaced by rays in other directions (the packet's fallback), with
+    // filters and a limited reach, through the main and the delta tree.
+    TEST(RayQueryPath, PacketsGiveRaycastClosestsAnswersBitForBit) {
+        const RestorePath restore;
+        int compared = 0, hits = 0;
+        for (unsigned seed : {7101u, 7102u}) {
+            RandomWorld w(seed, 1200);
+            RayCollision unused;
+            w.world.RaycastClosest(Ray(Vector3(0, 0, 0), Vector3(1, 0, 0)), unused, RaycastSettings{});
+            std::mt19937 rng(seed);
+            for (int i = 0; i < 30; ++i) {
+                w.world.AddGameObject(Make(RandomRecipe(rng)));
+            }
+            NCL::CSC8503::Camera camera(-10.0f, 20.0f, Vector3(12.0f, 15.0f, 45.0f));
+            const NCL::Maths::Vector2 screen(96.0f, 54.0f);
+            const int width = 96, height = 54;  // partial tiles at the bottom edge (54 = 13 * 4 + 2)
+            std::vector<Ray> rays;
+            for (int y = 0; y < height; ++y) {
+                for (int x = 0; x < width; ++x) {
+                    rays.push_back(NCL::CSC8503::CollisionDetection::BuildRayFromMouse(
+                        camera, NCL::Maths::Vector2(float(x) + 0.5f, float(y) + 0.5f), screen));
+                }
+            }
+            for (int i = 0; i < 40; ++i) {  // a few incoherent packets
+                rays[size_t(UniformInt(rng, 0, int(rays.size()) - 1))] = Ray(RandomPoint(rng, 30.0f), RandomUnit(rng));
+            }
+            for (int variant = 0; variant < 3; ++variant) {
+                RaycastSettings settings;
+                if (variant == 1) {
+                    settings.maxDistance = 50.0f;
+                    settings.hitFromInside = true;
+                } else if (variant == 2) {
+                    settings.layerMask = LayerBit(Layer::Default);
+                    settings.ignore.push_back(w.world.GetObjects()[5].get());
+                }
+                for (RayQueryPath p : AllPaths) {
+                    if (!SetRayQueryPath(p)) {
+                        continue;
+                    }
+                    const char* name = RayQueryPathName(p);
+                    std::vector<RayCollision> batchOut(rays.size()), pixelOut(rays.size());
+                    std::vector<uint8_t> batchHit(rays.size(), 2), pixelHit(rays.size(), 2);
+                    w.world.RaycastClosestBatch(rays, batchOut, batchHit, settings, 1);
+                    w.world.RaycastPixels(camera, screen, 0, 0, width, height, pixelOut, pixelHit, settings, 1);
+                    for (size_t i = 0; i < rays.size(); ++i) {
+                        RayCollision want;
+                        const bool found = w.world.RaycastClosest(rays[i], want, settings);
+                        ASSERT_EQ(batchHit[i], found ? 1 : 0) << name << " batch ray " << i;
+                        if (found) {
+                            ASSERT_TRUE(SameBits(batchOut[i], want)) << name << " batch ray " << i;
+                        }
+                        const Ray pixelRay = NCL::CSC8503::CollisionDetection::BuildRayFromMouse(
+                            camera, NCL::Maths::Vector2(float(i % width) + 0.5f, float(i / width) + 0.5f), screen);
+                        RayCollision wantPixel;
+                        const bool foundPixel = w.world.RaycastClosest(pixelRay, wantPixel, settings);
+                        ASSERT_EQ(pixelHit[i], foundPixel ? 1 : 0) << name << " pixel " << i;
+                        if (foundPixel) {
+                            ASSERT_TRUE(SameBits(pixelOut[i], wantPixel)) << name << " pixel " << i;
+                        }
+                        ++compared;
+                        hits += found;
+                    }
+                }
+            }
+        }
+        EXPECT_GT(hits, compared / 10);  // the camera must see the world
+        RecordProperty("compared", compared);
+        RecordProperty("hits", hits);
     }
 }

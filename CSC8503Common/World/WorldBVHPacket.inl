@@ -1,0 +1,214 @@
+// The closest-hit query for a packet of rays (WorldBVH::ClosestPacket), compiled once per
+// instruction set with WorldBVHQuery.inl (included after it, in the same namespace). No include
+// guard, for the same reason.
+//
+// One traversal for the whole packet (Wald et al., "Interactive Rendering with Coherent Ray
+// Tracing", 2001; interval arithmetic on the packet's slabs as in Wald, Boulos and Shirley,
+// "Ray Tracing Deformable Scenes Using Dynamic Bounding Volume Hierarchies", 2007): a node's child
+// is entered when its box passes the interval test of the packet, and at a leaf every ray runs
+// its own leaf test and shape tests, exactly as its single-ray traversal would. The interval
+// test is conservative bit for bit, not only up to rounding: with every ray's near (far) plane on
+// the same side, ray i's computed entry fl(fl(b - o_i) * inv_i) lies between the products of the
+// corners of [fl(b - max o), fl(b - min o)] x [min inv, max inv] (rounding is monotonic), so the
+// packet's entry is <= every ray's and its exit >= every ray's, and a box any ray would enter
+// the packet enters. Each ray's answer is the minimum, by (distance, world ID), over the slots it
+// tests; it tests every slot its own traversal would have (and maybe more, each with the same
+// test), so the answers equal RaycastClosest's bit for bit whatever the order of the visits.
+
+constexpr int PacketMaxRays = static_cast<int>(WorldBVH::PacketRays);
+
+// The packet's interval slab constants, four lanes wide.
+struct PacketLanes {
+    BVHDetail::F4 onLo[3], onHi[3], ofLo[3], ofHi[3], inLo[3], inHi[3], ifLo[3], ifHi[3];
+    int nr[3], fr[3];
+
+    PacketLanes(const BVHRay* rays, int count) {
+        using namespace BVHDetail;
+        for (int a = 0; a < 3; ++a) {
+            float v[8] = {rays[0].orgNear[a], rays[0].orgNear[a], rays[0].orgFar[a], rays[0].orgFar[a],
+                          rays[0].invNear[a], rays[0].invNear[a], rays[0].invFar[a], rays[0].invFar[a]};
+            for (int i = 1; i < count; ++i) {
+                const float x[4] = {rays[i].orgNear[a], rays[i].orgFar[a], rays[i].invNear[a], rays[i].invFar[a]};
+                for (int k = 0; k < 4; ++k) {
+                    v[2 * k] = std::min(v[2 * k], x[k]);
+                    v[2 * k + 1] = std::max(v[2 * k + 1], x[k]);
+                }
+            }
+            onLo[a] = Splat(v[0]), onHi[a] = Splat(v[1]), ofLo[a] = Splat(v[2]), ofHi[a] = Splat(v[3]);
+            inLo[a] = Splat(v[4]), inHi[a] = Splat(v[5]), ifLo[a] = Splat(v[6]), ifHi[a] = Splat(v[7]);
+            nr[a] = rays[0].nearRow[a];
+            fr[a] = rays[0].farRow[a];
+        }
+    }
+
+    // Bit i set when box i of the four at `b` (rows `stride` floats apart) may be entered by some
+    // ray of the packet within [0, tmax]; the packet's entry distance in tNear[i].
+    int Test(const float* b, size_t stride, float tmax, float* tNear) const {
+        using namespace BVHDetail;
+        F4 tn = Splat(0.0f), tf = Splat(tmax);
+        for (int a = 0; a < 3; ++a) {
+            const F4 bn = Load(b + nr[a] * stride), bf = Load(b + fr[a] * stride);
+            const F4 nLo = Sub(bn, onHi[a]), nHi = Sub(bn, onLo[a]);
+            const F4 fLo = Sub(bf, ofHi[a]), fHi = Sub(bf, ofLo[a]);
+            const F4 near = Min(Min(Mul(nLo, inLo[a]), Mul(nLo, inHi[a])), Min(Mul(nHi, inLo[a]), Mul(nHi, inHi[a])));
+            const F4 far = Max(Max(Mul(fLo, ifLo[a]), Mul(fLo, ifHi[a])), Max(Mul(fHi, ifLo[a]), Mul(fHi, ifHi[a])));
+            tn = Max(near, tn);
+            tf = Min(far, tf);
+        }
+        Store(tNear, tn);
+        return LessEqualMask(tn, tf);
+    }
+    uint32_t TestNode(const BVH8::Node& n, float tmax, float* tNear) const {
+        uint32_t mask = 0;
+        for (uint32_t h = 0; h < BVH8::NodeWidth; h += 4) {
+            mask |= static_cast<uint32_t>(Test(&n.bounds[0][h], BVH8::NodeWidth, tmax, tNear + h)) << h;
+        }
+        return mask;
+    }
+};
+
+// Walks the tree once for the packet: fn(ray, slot, rayTmax) for every slot ray `ray` would visit
+// on its own (and perhaps others); tmax[i] is ray i's reach, shrunk by fn.
+template <class Fn>
+void TraversePacket(const BVH8& bvh, const BVHRay* rays, const Lanes* lanes, int count, float* tmax, Fn&& fn) {
+    if (bvh.IsEmpty()) {
+        return;
+    }
+    constexpr uint32_t Width = BVH8::NodeWidth;
+    struct Entry {
+        int32_t ref;
+        float t;
+    };
+    constexpr int StackSize = (Width - 1) * BVH8::MaxDepth + 8;
+    Entry stack[StackSize];
+    int sp = 0;
+    const PacketLanes packet(rays, count);
+    float reach = 0.0f;  // the farthest any ray still looks
+    for (int i = 0; i < count; ++i) {
+        reach = std::max(reach, tmax[i]);
+    }
+    const BVH8::Node* const nodes = bvh.NodeData();
+    const BVH8::Leaf* const leaves = bvh.LeafData();
+    alignas(32) float tn[Width];
+    int32_t ref = 0;
+    for (;;) {
+        if (ref >= 0) {
+            const BVH8::Node& node = nodes[static_cast<uint32_t>(ref)];
+            uint32_t mask = packet.TestNode(node, reach, tn);
+            if (mask != 0) {
+                Entry hit[Width];
+                int n = 0;
+                for (; mask != 0; mask &= mask - 1) {
+                    const uint32_t i = static_cast<uint32_t>(__builtin_ctz(mask));
+                    (BVH8PrefetchChild)(bvh, node.child[i]);
+                    const Entry e{node.child[i], tn[i]};
+                    int j = n++;
+                    while (j > 0 && hit[j - 1].t < e.t) {
+                        hit[j] = hit[j - 1];
+                        --j;
+                    }
+                    hit[j] = e;
+                }
+                for (int i = 0; i < n - 1; ++i) {
+                    stack[sp++] = hit[i];
+                }
+                ref = hit[n - 1].ref;
+                continue;
+            }
+        } else {
+            const uint32_t leaf = (~static_cast<uint32_t>(ref)) >> 3;
+            alignas(32) float ln[4];
+            reach = 0.0f;
+            for (int r = 0; r < count; ++r) {
+                uint32_t mask = lanes[r].TestLeaf(leaves[leaf], tmax[r], ln);
+                for (; mask != 0; mask &= mask - 1) {
+                    const uint32_t i = static_cast<uint32_t>(__builtin_ctz(mask));
+                    if (ln[i] <= tmax[r]) {
+                        fn(r, leaf * 4 + i, tmax[r]);
+                    }
+                }
+                reach = std::max(reach, tmax[r]);
+            }
+        }
+        for (;;) {
+            if (sp == 0) {
+                return;
+            }
+            const Entry& e = stack[--sp];
+            if (e.t <= reach) {
+                ref = e.ref;
+                break;
+            }
+        }
+    }
+}
+
+// RaycastClosest for each of rays[0..count) (count <= PacketMaxRays, every ray valid), as one
+// packet when the rays allow it: every direction component with the same sign across the packet
+// (so the near planes agree) and the directions within 0.05 rad of the first (beyond that the
+// intervals pass too many boxes to pay); otherwise one ray at a time.
+void ClosestPacket(const WorldBVHDetail::QueryData& d, const Ray* rays, int count, const RaycastSettings& settings,
+                   RayCollision* out, uint8_t* hit) {
+    BVHRay br[PacketMaxRays];
+    bool packet = count > 1;
+    for (int i = 0; i < count && packet; ++i) {
+        br[i] = PrepareWorldRay(rays[i]);
+        const auto& d0 = rays[0].GetDirection();
+        const auto& di = rays[i].GetDirection();
+        packet = d0.x * di.x + d0.y * di.y + d0.z * di.z >= 0.99875f;  // cos 0.05
+        for (int a = 0; a < 3 && packet; ++a) {
+            packet = br[i].nearRow[a] == br[0].nearRow[a];
+        }
+    }
+    if (!packet) {
+        for (int i = 0; i < count; ++i) {
+            hit[i] = Closest(d, rays[i], settings, out[i]) ? 1 : 0;
+        }
+        return;
+    }
+    const RayQueryFilter filter(settings);
+    static_assert(std::is_trivially_destructible_v<Lanes>, "constructed in place, never destroyed");
+    alignas(Lanes) unsigned char lanesStorage[sizeof(Lanes) * PacketMaxRays];
+    Lanes* lanes = reinterpret_cast<Lanes*>(lanesStorage);
+    std::optional<ClosestHitCollector> collectors[PacketMaxRays];
+    float tmax[PacketMaxRays];
+    for (int i = 0; i < count; ++i) {
+        new (&lanes[i]) Lanes(br[i]);
+        collectors[i].emplace(settings.maxDistance);
+        tmax[i] = collectors[i]->EarlyOutDistance();
+    }
+    // As Collect's visit, for ray r.
+    auto visit = [&](int r, const WorldBVHDetail::SlotShape& s, float& t) {
+        RayCollision c;
+        c.rayDistance = t;
+        if (filter.Passes(s.filterBits, s.object) && TestSlot(rays[r], s, c, settings.hitFromInside)) {
+            collectors[r]->AddHit(c, s.worldID);
+            t = collectors[r]->EarlyOutDistance();
+        }
+    };
+    for (GameObject* o : d.always) {
+        WorldBVHDetail::SlotShape s;
+        s.shape.kind = PlainShape::Live;
+        s.object = o;
+        WorldBVHDetail::CopyFilters(*o, s);
+        for (int r = 0; r < count; ++r) {
+            visit(r, s, tmax[r]);
+        }
+    }
+    auto onSlot = [&](const WorldBVHDetail::SlotShape* slots) {
+        return [&visit, slots](int r, uint32_t slot, float& t) {
+            const WorldBVHDetail::SlotShape& s = slots[slot];
+            if (s.shape.kind != PlainShape::None) {
+                visit(r, s, t);
+            }
+        };
+    };
+    (TraversePacket)(*d.deltaTree, br, lanes, count, tmax, onSlot(d.deltaShapes));
+    (TraversePacket)(*d.mainTree, br, lanes, count, tmax, onSlot(d.mainSlots));
+    for (int i = 0; i < count; ++i) {
+        hit[i] = collectors[i]->HadHit() ? 1 : 0;
+        if (hit[i]) {
+            out[i] = collectors[i]->Hit();
+        }
+    }
+}
