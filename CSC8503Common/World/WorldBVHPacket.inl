@@ -118,16 +118,20 @@ void TraversePacket(const BVH8& bvh, const BVHRay* rays, const Lanes* lanes, int
         } else {
             const uint32_t leaf = (~static_cast<uint32_t>(ref)) >> 3;
             alignas(32) float ln[4];
-            reach = 0.0f;
-            for (int r = 0; r < count; ++r) {
-                uint32_t mask = lanes[r].TestLeaf(leaves[leaf], tmax[r], ln);
-                for (; mask != 0; mask &= mask - 1) {
-                    const uint32_t i = static_cast<uint32_t>(__builtin_ctz(mask));
-                    if (ln[i] <= tmax[r]) {
-                        fn(r, leaf * 4 + i, tmax[r]);
+            // The packet's test of the block's boxes first: when no ray can enter any, no ray's
+            // own test needs to run (and the reach stays).
+            if (packet.Test(&leaves[leaf].bounds[0][0], 4, reach, ln) != 0) {
+                reach = 0.0f;
+                for (int r = 0; r < count; ++r) {
+                    uint32_t mask = lanes[r].TestLeaf(leaves[leaf], tmax[r], ln);
+                    for (; mask != 0; mask &= mask - 1) {
+                        const uint32_t i = static_cast<uint32_t>(__builtin_ctz(mask));
+                        if (ln[i] <= tmax[r]) {
+                            fn(r, leaf * 4 + i, tmax[r]);
+                        }
                     }
+                    reach = std::max(reach, tmax[r]);
                 }
-                reach = std::max(reach, tmax[r]);
             }
         }
         for (;;) {

@@ -3,39 +3,11 @@
 // EmbreeMeshEngine.cpp) share: their device, and the order in which rays go into packets.
 #include <embree3/rtcore.h>
 
+#include "PacketOrder.h"
+
 namespace RaycastBench {
     // A device with threads=1 (a single-threaded build, as every engine gets), Embree's errors
     // printed to stderr, its allocations counted by AllocationCounter (each once, on the call
     // before it). Throws std::runtime_error when Embree cannot make one.
     RTCDevice NewBenchDevice();
-
-    // Calls cast(index) for every packet of K rays over `total` rays, index[k] the ray of lane k
-    // or -1 for an unused lane. With `tiles` and `total` whole rows of a `width`-pixel image:
-    // screen tiles 4 pixels wide and K / 4 high (4x2 for K = 8, 4x4 for K = 16), lanes outside the
-    // image unused. Else K consecutive rays (for camera rays, K neighbouring pixels of one row; a
-    // row whose width is not a multiple of K shares its last packet with the next row).
-    template <int K, class Cast>
-    void ForEachPacket(long total, long width, bool tiles, Cast&& cast) {
-        long index[K];
-        if (tiles && width > 0 && total % width == 0) {
-            constexpr long tw = 4, th = K / 4;
-            const long h = total / width;
-            for (long y0 = 0; y0 < h; y0 += th) {
-                for (long x0 = 0; x0 < width; x0 += tw) {
-                    for (int k = 0; k < K; ++k) {
-                        const long x = x0 + k % tw, y = y0 + k / tw;
-                        index[k] = x < width && y < h ? y * width + x : -1;
-                    }
-                    cast(index);
-                }
-            }
-            return;
-        }
-        for (long base = 0; base < total; base += K) {
-            for (int k = 0; k < K; ++k) {
-                index[k] = base + k < total ? base + k : -1;
-            }
-            cast(index);
-        }
-    }
 }

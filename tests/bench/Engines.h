@@ -51,6 +51,10 @@ namespace RaycastBench {
         int Resolve(std::uintptr_t handle) const override;
 
         void SetMode(OursMode m) { mode = m; }
+        // Batch modes: a span of whole rows of a `width`-pixel image (width > 0) is handed to the
+        // batch call in 4x4 tiles, the order of the batch's 16-ray packets (as RaycastPixels
+        // does); the reordering is inside the timed pass. 0: the rays in the order given.
+        void SetImage(int width) { imageWidth = width; }
         // Whether GameWorld has a batch closest-hit call (detected at compile time).
         static bool HasBatch();
         // A description of the batch call used, or why there is none.
@@ -60,6 +64,7 @@ namespace RaycastBench {
         struct Impl;
         std::unique_ptr<Impl> impl;
         OursMode mode = OursMode::Closest;
+        int imageWidth = 0;
     };
 
     // Routes Bullet's allocations through the counting malloc; call before anything of Bullet's.

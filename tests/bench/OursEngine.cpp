@@ -1,5 +1,6 @@
 #include "AllocationCounter.h"
 #include "Engines.h"
+#include "PacketOrder.h"
 
 #include "AABBVolume.h"
 #include "GameWorld.h"
@@ -93,6 +94,9 @@ using namespace NCL::Maths;
         std::vector<RayCollision> exhaustiveHits;
         std::vector<RayCollision> batchHits;
         std::vector<std::uint8_t> batchFound;
+        std::vector<std::size_t> tileOrder;  // SetImage: the position of each tiled ray in the span
+        std::vector<Ray> tiledRays;
+        std::vector<RawHit> tiledOut;
     };
 
     OursEngine::OursEngine() : impl(std::make_unique<Impl>()) {
@@ -166,9 +170,32 @@ using namespace NCL::Maths;
                 }
                 break;
             case OursMode::Batch1:
-            case OursMode::Batch2:
-                CastBatch(world, rays, settings, mode == OursMode::Batch1 ? 1 : 2, impl->batchHits, impl->batchFound, out);
+            case OursMode::Batch2: {
+                const int threads = mode == OursMode::Batch1 ? 1 : 2;
+                if (imageWidth <= 0 || rays.size() % static_cast<std::size_t>(imageWidth) != 0) {
+                    CastBatch(world, rays, settings, threads, impl->batchHits, impl->batchFound, out);
+                    break;
+                }
+                std::vector<std::size_t>& order = impl->tileOrder;
+                std::vector<Ray>& tiled = impl->tiledRays;
+                order.clear();
+                tiled.clear();
+                ForEachPacket<16>(static_cast<long>(rays.size()), imageWidth, true, [&](const long (&index)[16]) {
+                    for (const long i : index) {
+                        if (i >= 0) {
+                            order.push_back(static_cast<std::size_t>(i));
+                            tiled.push_back(rays[static_cast<std::size_t>(i)]);
+                        }
+                    }
+                });
+                impl->tiledOut.resize(rays.size());
+                CastBatch(world, std::span<const Ray>(tiled), settings, threads, impl->batchHits, impl->batchFound,
+                          std::span<RawHit>(impl->tiledOut));
+                for (std::size_t k = 0; k < order.size(); ++k) {
+                    out[order[k]] = impl->tiledOut[k];
+                }
                 break;
+            }
         }
     }
 

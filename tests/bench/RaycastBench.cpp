@@ -229,6 +229,7 @@ int main(int argc, char** argv) {
             ours.SetMode(e == Exhaustive ? OursMode::Exhaustive : e == Batch1 ? OursMode::Batch1
                          : e == Batch2 ? OursMode::Batch2 : OursMode::Closest);
             SetRayQueryPath(e == OursAVX2 ? RayQueryPath::AVX2 : e == OursBaseline ? RayQueryPath::Baseline : bestPath);
+            ours.SetImage(set == 1 && wholeRows && o.embreeTiles && (e == Batch1 || e == Batch2) ? camera.width : 0);
             if (IsUser(e)) {
                 EmbreeUserEngine& u = *user[BuildOf(e) - UserMedium];
                 u.SetCast(CastOf(e));
