@@ -46,20 +46,26 @@ Vector3 CollisionDetection::Unproject(const Vector3& screenPos, const Camera& ca
 }
 
 Ray CollisionDetection::BuildRayFromMouse(const Camera& cam, const Vector2& mousePos, const Vector2& screenSize) {
+    return MouseRayBuilder(cam, screenSize).Build(mousePos);
+}
+
+CollisionDetection::MouseRayBuilder::MouseRayBuilder(const Camera& cam, const Vector2& screenSize)
+    : invProj(GenerateInverseProjection(screenSize.x / screenSize.y, cam.GetFieldOfVision(), cam.GetNearPlane(),
+                                        cam.GetFarPlane())),
+      invView(GenerateInverseView(cam)),
+      screenSize(screenSize) {}
+
+Ray CollisionDetection::MouseRayBuilder::Build(const Vector2& mousePos) const {
     // Unproject(depth 0) and Unproject(depth 1), done in two steps: NDC to view space with the
     // inverse projection, then to world with the inverse view. Taking the difference in view
     // space, before the camera's translation is added, keeps the direction exact to float
     // precision however far the camera is from the world origin.
-    const Matrix4 invProj = GenerateInverseProjection(screenSize.x / screenSize.y, cam.GetFieldOfVision(),
-                                                      cam.GetNearPlane(), cam.GetFarPlane());
     const float ndcX = (mousePos.x / screenSize.x) * 2.0f - 1.0f;
     const float ndcY = 1.0f - (mousePos.y / screenSize.y) * 2.0f;
     const Vector4 nearClip = invProj * Vector4(ndcX, ndcY, -1.0f, 1.0f);
     const Vector4 farClip = invProj * Vector4(ndcX, ndcY, 1.0f, 1.0f);
     const Vector3 nearView = nearClip.ToVector3() / nearClip.w;
     const Vector3 farView = farClip.ToVector3() / farClip.w;
-
-    const Matrix4 invView = GenerateInverseView(cam);
     return Ray(invView * nearView, invView.TransformDirection(farView - nearView));
 }
 

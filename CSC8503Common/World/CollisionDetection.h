@@ -50,6 +50,20 @@ namespace NCL::CSC8503::CollisionDetection {
     // tutorial unprojected at NDC z = +-0.99999 and started at the camera position instead.
     Ray BuildRayFromMouse(const Camera& cam, const Maths::Vector2& mousePos, const Maths::Vector2& screenSize);
 
+    // BuildRayFromMouse for many positions of one camera and window (GameWorld::RaycastPixels):
+    // the two inverse matrices are made once, and Build(mousePos) gives exactly (bit for bit)
+    // BuildRayFromMouse(cam, mousePos, screenSize), which is written with it.
+    class MouseRayBuilder {
+    public:
+        MouseRayBuilder(const Camera& cam, const Maths::Vector2& screenSize);
+        Ray Build(const Maths::Vector2& mousePos) const;
+
+    private:
+        Maths::Matrix4 invProj;
+        Maths::Matrix4 invView;
+        Maths::Vector2 screenSize;
+    };
+
     // The ray an object "looks along": from the model matrix's translation along its -Z column,
     // normalised (so a scaled matrix still gives a unit direction).
     Ray BuildRayFromModelMatrix(const Maths::Matrix4& modelMatrix);

@@ -186,6 +186,7 @@ void GameWorld::RaycastPixels(const Camera& camera, const NCL::Maths::Vector2& s
     // The rays in 4x4 tiles (PacketRays), tile after tile; answered as a batch, then put back in
     // row order. Partial tiles at the right and bottom edges keep the order within the rectangle.
     static_assert(WorldBVH::PacketRays == 16, "4x4 tiles");
+    const CollisionDetection::MouseRayBuilder build(camera, screenSize);
     std::vector<Ray> rays;
     std::vector<size_t> index;  // row-major position of each ray
     rays.reserve(n);
@@ -195,7 +196,7 @@ void GameWorld::RaycastPixels(const Camera& camera, const NCL::Maths::Vector2& s
             for (int y = ty; y < std::min(height, ty + 4); ++y) {
                 for (int x = tx; x < std::min(width, tx + 4); ++x) {
                     const NCL::Maths::Vector2 pixel(static_cast<float>(x0 + x) + 0.5f, static_cast<float>(y0 + y) + 0.5f);
-                    rays.push_back(CollisionDetection::BuildRayFromMouse(camera, pixel, screenSize));
+                    rays.push_back(build.Build(pixel));
                     index.push_back(static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x));
                 }
             }
