@@ -71,6 +71,19 @@ namespace NCL::CSC8503 {
         static BVHRay Make(const float origin[3], const float direction[3], float margin);
     };
 
+    // Advises the kernel to back the whole 2 MiB pages within [p, p + bytes) with huge pages
+    // (Linux transparent huge pages; a no-op elsewhere). For large arrays about to be written for
+    // the first time: one fault per 2 MiB instead of one per 4 KiB.
+    void AdviseHugePages(const void* p, size_t bytes);
+
+    // How BVH8::Build works (outside the class, so that it can be a default argument there).
+    struct BVHBuildOptions {
+        // Threads that may work on the build, the calling one included (0: hardware concurrency).
+        // Builds under a few thousand boxes use the calling thread only. The tree is the same,
+        // byte for byte, whatever the count.
+        unsigned threads = 1;
+    };
+
     class BVH8 {
     public:
         static constexpr uint32_t LeafSize = 4;
@@ -103,11 +116,13 @@ namespace NCL::CSC8503 {
             uint32_t primitives = 0;
         };
 
+        using BuildOptions = BVHBuildOptions;
+
         // Builds over boxes[0..n). Empty boxes are allowed (they are never hit) but cost a slot;
         // boxes must be finite otherwise. `order` receives, for each primitive slot s in
         // [0, SlotCount()), the input index laid out there, or NoPrimitive for a padding slot.
         // Traversal reports slots, so callers store their primitives in slot order.
-        void Build(std::span<const BVHBox> boxes, std::vector<uint32_t>& order);
+        void Build(std::span<const BVHBox> boxes, std::vector<uint32_t>& order, const BuildOptions& options = {});
         void Clear();
         bool IsEmpty() const { return nodes.empty(); }
         // 4 per leaf block: primitives plus padding.
@@ -170,10 +185,6 @@ namespace NCL::CSC8503 {
         template <bool Count, class Fn, class Pre>
         bool TraverseImpl(const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre, TraversalCounters* counters) const;
 
-        struct BuildState;
-        int32_t BuildNode(BuildState& s, uint32_t begin, uint32_t end, const BVHBox& bounds, uint32_t parentCode,
-                          int depth);
-        int32_t BuildLeaf(BuildState& s, uint32_t begin, uint32_t end, uint32_t parentCode);
         BVHBox LeafUnion(uint32_t leaf) const;
         BVHBox NodeUnion(uint32_t node) const;
         void SetLane(uint32_t code, const BVHBox& b);

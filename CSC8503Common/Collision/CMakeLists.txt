@@ -4,6 +4,8 @@
 add_library(CSC8503Collision STATIC
     AABBVolume.cpp
     BVH.cpp
+    BVHBuild.cpp
+    BVHBuildSplit.cpp
     BVHValidate.cpp
     CapsuleVolume.cpp
     CollisionVolume.cpp

@@ -1,5 +1,6 @@
 ncl_add_test_area(CollisionTests
     BVHTests.cpp
+    BVHBuildTests.cpp
     SevenRayPatternTests.cpp
     RayBoxTests.cpp
     RayOBBTests.cpp

@@ -1,0 +1,190 @@
+// BVH8's node split (BVHBuild.h): top-down binned SAH (Wald 2007) on the primitives' centroids.
+#include "BVHBuild.h"
+
+#include <algorithm>
+
+using namespace NCL::CSC8503;
+using namespace NCL::CSC8503::BVHBuildDetail;
+
+namespace {
+    Bounds BoundsOf(const PrimRef* prims, uint32_t count) {
+        Bounds b;
+        for (uint32_t i = 0; i < count; ++i) {
+            b.box.Grow(prims[i]);
+            b.centroids.GrowCentroid(prims[i]);
+        }
+        return b;
+    }
+
+    // The bins of one SAH split: per axis, (centroid - cmin) * scale truncated and clamped to
+    // [0, Bins). One function for binning and partitioning, so both put a primitive in the same bin.
+    struct Binner {
+        alignas(16) float cmin[4];
+        alignas(16) float scale[4];
+        void Bin(const PrimRef& p, int out[4]) const {
+#if NCL_BVH_SSE2
+            __m128 x = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(p.c), _mm_load_ps(cmin)), _mm_load_ps(scale));
+            x = _mm_min_ps(_mm_max_ps(x, _mm_setzero_ps()), _mm_set1_ps(static_cast<float>(Bins - 1)));
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_cvttps_epi32(x));
+#else
+            for (int a = 0; a < 3; ++a) {
+                const int b = static_cast<int>((p.c[a] - cmin[a]) * scale[a]);
+                out[a] = b < 0 ? 0 : (b >= Bins ? Bins - 1 : b);
+            }
+            out[3] = 0;
+#endif
+        }
+    };
+
+    // Splits prims[0..count) into two non-empty parts; returns the size of the first and the
+    // parts' bounds. Binned SAH on centroids (Wald 2007): the plane between bins minimising
+    // A_L N_L + A_R N_R, N counted in leaf blocks.
+    uint32_t SplitRange(PrimRef* idx, uint32_t count, bool median, const Bounds& bounds, Bounds& leftB, Bounds& rightB) {
+        alignas(16) float cmin[4], cmax[4];
+        BVHDetail::Store(cmin, bounds.centroids.lo);
+        BVHDetail::Store(cmax, bounds.centroids.hi);
+        int longest = 0;
+        for (int a = 1; a < 3; ++a) {
+            if (cmax[a] - cmin[a] > cmax[longest] - cmin[longest]) {
+                longest = a;
+            }
+        }
+        auto medianSplit = [&]() -> uint32_t {
+            // Small ranges split at a multiple of the leaf size, so that they fill the fewest leaves.
+            const uint32_t leavesNeeded = (count + BVH8::LeafSize - 1) / BVH8::LeafSize;
+            const uint32_t mid = count <= 4 * BVH8::LeafSize ? BVH8::LeafSize * (leavesNeeded / 2) : count / 2;
+            if (cmax[longest] > cmin[longest]) {
+                std::nth_element(idx, idx + mid, idx + count, [&](const PrimRef& x, const PrimRef& y) {
+                    return x.c[longest] < y.c[longest];
+                });
+            }
+            leftB = BoundsOf(idx, mid);
+            rightB = BoundsOf(idx + mid, count - mid);
+            return mid;
+        };
+        if (median || count <= 4 * BVH8::LeafSize || !(cmax[longest] > cmin[longest])) {
+            return medianSplit();
+        }
+
+        Binner binner;
+        for (int a = 0; a < 3; ++a) {
+            const float extent = cmax[a] - cmin[a];
+            binner.cmin[a] = cmin[a];
+            binner.scale[a] = extent > 0.0f ? static_cast<float>(Bins) * (1.0f - 1e-6f) / extent : 0.0f;
+        }
+        binner.cmin[3] = binner.scale[3] = 0.0f;
+        Box4 binBox[3][Bins];
+        uint32_t binCount[3][Bins] = {};
+        for (uint32_t i = 0; i < count; ++i) {
+            const PrimRef& p = idx[i];
+            alignas(16) int b[4];
+            binner.Bin(p, b);
+            const F4 lo = BVHDetail::Load(p.lo), hi = BVHDetail::Load(p.hi);
+            for (int a = 0; a < 3; ++a) {
+                binCount[a][b[a]]++;
+                binBox[a][b[a]].lo = BVHDetail::Min(binBox[a][b[a]].lo, lo);
+                binBox[a][b[a]].hi = BVHDetail::Max(binBox[a][b[a]].hi, hi);
+            }
+        }
+        float bestCost = Inf;
+        int bestAxis = -1, bestSplit = 0;
+        for (int a = 0; a < 3; ++a) {
+            if (binner.scale[a] == 0.0f) {
+                continue;
+            }
+            float rightArea[Bins];
+            uint32_t rightCount[Bins];
+            Box4 acc;
+            uint32_t n = 0;
+            for (int b = Bins - 1; b > 0; --b) {
+                acc.Grow(binBox[a][b]);
+                n += binCount[a][b];
+                rightArea[b] = acc.Box().HalfArea();
+                rightCount[b] = n;
+            }
+            acc = Box4{};
+            n = 0;
+            for (int b = 0; b < Bins - 1; ++b) {
+                acc.Grow(binBox[a][b]);
+                n += binCount[a][b];
+                if (n == 0 || rightCount[b + 1] == 0) {
+                    continue;
+                }
+                // Counted in leaf blocks, as Embree's block SAH: a split that leaves a part of
+                // 5 primitives costs two blocks, so splits fall at multiples of the leaf size.
+                const float cost = acc.Box().HalfArea() * static_cast<float>(Blocks(n)) +
+                                   rightArea[b + 1] * static_cast<float>(Blocks(rightCount[b + 1]));
+                if (cost < bestCost) {
+                    bestCost = cost;
+                    bestAxis = a;
+                    bestSplit = b + 1;
+                }
+            }
+        }
+        if (bestAxis < 0) {
+            return medianSplit();
+        }
+        // Partition, growing each side's centroid bounds as its primitives are placed.
+        auto isLeft = [&](const PrimRef& p) {
+            alignas(16) int b[4];
+            binner.Bin(p, b);
+            return b[bestAxis] < bestSplit;
+        };
+        Box4 lc, rc;
+        PrimRef* lo = idx;
+        PrimRef* hi = idx + count;
+        for (;;) {
+            while (lo < hi && isLeft(*lo)) {
+                lc.GrowCentroid(*lo++);
+            }
+            while (lo < hi && !isLeft(hi[-1])) {
+                rc.GrowCentroid(*--hi);
+            }
+            if (lo == hi) {
+                break;
+            }
+            --hi;
+            std::swap(*lo, *hi);
+            rc.GrowCentroid(*hi);
+            lc.GrowCentroid(*lo++);
+        }
+        const uint32_t left = static_cast<uint32_t>(lo - idx);
+        if (left == 0 || left == count) {
+            return medianSplit();
+        }
+        // The bins hold the exact boxes of their primitives, so the parts' bounds are their unions.
+        leftB = Bounds{};
+        rightB = Bounds{};
+        for (int b = 0; b < Bins; ++b) {
+            (b < bestSplit ? leftB.box : rightB.box).Grow(binBox[bestAxis][b]);
+        }
+        leftB.centroids = lc;
+        rightB.centroids = rc;
+        return left;
+    }
+}
+
+int BVHBuildDetail::SplitNode(PrimRef* prims, uint32_t begin, uint32_t end, const Bounds& bounds, int depth,
+                              Range (&ch)[BVH8::NodeWidth]) {
+    int n = 1;
+    ch[0] = {begin, end, bounds, bounds.box.Box().HalfArea()};
+    while (n < static_cast<int>(BVH8::NodeWidth)) {
+        int pick = -1;
+        for (int i = 0; i < n; ++i) {
+            if (ch[i].Count() > BVH8::LeafSize && (pick < 0 || ch[i].area > ch[pick].area)) {
+                pick = i;
+            }
+        }
+        if (pick < 0) {
+            break;
+        }
+        const Range r = ch[pick];
+        Range a{r.begin, 0, {}, 0.0f}, b{0, r.end, {}, 0.0f};
+        a.end = b.begin = r.begin + SplitRange(prims + r.begin, r.Count(), depth > MaxSAHDepth, r.bounds, a.bounds, b.bounds);
+        a.area = a.bounds.box.Box().HalfArea();
+        b.area = b.bounds.box.Box().HalfArea();
+        ch[pick] = a;
+        ch[n++] = b;
+    }
+    return n;
+}
