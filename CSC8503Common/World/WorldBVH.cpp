@@ -4,8 +4,31 @@
 #include "WorldBounds.h"
 
 #include <algorithm>
+#include <thread>
 
 using namespace NCL::CSC8503;
+
+namespace {
+    // The index of a Delta object added while the main tree was empty (PushDelta): beyond every
+    // delta slot.
+    constexpr uint32_t NoDeltaSlot = (1u << 28) - 1;
+
+    // Threads for a build of n objects: the machine's, as the batch query's default.
+    unsigned BuildThreads(size_t n) {
+        return n < 8192 ? 1u : std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
+    }
+
+    // Runs fn(part) for part in [0, parts), part 0 on the calling thread.
+    template <class Fn>
+    void RunParts(unsigned parts, Fn&& fn) {
+        std::vector<std::jthread> helpers;
+        helpers.reserve(parts - 1);
+        for (unsigned p = 1; p < parts; ++p) {
+            helpers.emplace_back([&fn, p]() { fn(p); });
+        }
+        fn(0u);
+    }
+}
 
 WorldBVH::Tracking& WorldBVH::Track(const GameObject& o) {
     const uint32_t h = o.GetWorldHandle();
@@ -25,10 +48,17 @@ void WorldBVH::Place(GameObject& o, Where w, uint32_t index) {
 }
 
 void WorldBVH::PushDelta(GameObject& o) {
-    Place(o, Delta, static_cast<uint32_t>(deltaSlots.size()));
-    deltaSlots.push_back(&o);
     ++deltaLive;
     deltaChanged = true;
+    if (mainLive == 0) {
+        // The next Update() rebuilds everything from the world's list (mainLive only grows in a
+        // full rebuild, and it rebuilds fully when mainLive is 0 and deltaLive is not), so the
+        // object needs no delta slot: a world filled from empty keeps no list of what it added.
+        Place(o, Delta, NoDeltaSlot);
+        return;
+    }
+    Place(o, Delta, static_cast<uint32_t>(deltaSlots.size()));
+    deltaSlots.push_back(&o);
 }
 
 void WorldBVH::PushAlways(GameObject& o) {
@@ -46,7 +76,9 @@ void WorldBVH::Detach(GameObject& o) {
             ++mainRemoved;
             break;
         case Delta:
-            deltaSlots[t.index] = nullptr;
+            if (t.index < deltaSlots.size()) {
+                deltaSlots[t.index] = nullptr;
+            }
             if (t.index < deltaShapes.size()) {
                 deltaShapes[t.index] = SlotShape{};
             }
@@ -130,19 +162,19 @@ void WorldBVH::MarkDirty(GameObject& o) {
 void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects) {
     scratchBoxes.clear();
     scratchObjects.clear();
-    scratchShapes.clear();
     scratchBoxes.reserve(objects.size());
+    AdviseHugePages(scratchBoxes.data(), sizeof(BVHBox) * objects.size());
     scratchObjects.reserve(objects.size());
-    scratchShapes.reserve(objects.size());
     always.clear();
+    uint32_t handles = 0;
     for (const auto& p : objects) {
         GameObject& o = *p;
+        handles = std::max(handles, o.GetWorldHandle() + 1);
         BVHBox box;
         switch (ObjectWorldBox(o, box)) {
             case BoundsKind::Finite:
                 scratchBoxes.push_back(box);
                 scratchObjects.push_back(&o);
-                scratchShapes.push_back(MakeSlot(o));
                 break;
             case BoundsKind::Unbounded:
                 PushAlways(o);
@@ -152,26 +184,35 @@ void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects)
                 break;
         }
     }
-    mainTree.Build(scratchBoxes, scratchOrder);
-    // The objects are read and written in input (world-ID, usually allocation) order, the copies
-    // permuted into slot order from the scratch array: no pass chases objects in slot order.
-    mainSlots.resize(scratchOrder.size());
+    const unsigned threads = BuildThreads(scratchObjects.size());
+    mainTree.Build(scratchBoxes, scratchOrder, {threads});
     scratchSlotOf.resize(scratchObjects.size());
     for (size_t s = 0; s < scratchOrder.size(); ++s) {
-        const uint32_t i = scratchOrder[s];
-        if (i != BVH8::NoPrimitive) {
-            mainSlots[s] = scratchShapes[i];
-            scratchSlotOf[i] = static_cast<uint32_t>(s);
-        } else {
-            mainSlots[s] = SlotShape{};
+        if (scratchOrder[s] != BVH8::NoPrimitive) {
+            scratchSlotOf[scratchOrder[s]] = static_cast<uint32_t>(s);
         }
     }
-    for (size_t i = 0; i < scratchObjects.size(); ++i) {
-        Place(*scratchObjects[i], Main, scratchSlotOf[i]);
+    // Padding slots stay empty; each object's copy is made from the object in input (world-ID,
+    // usually allocation) order and stored at its slot, so that no pass chases objects in slot
+    // order. The tracking table is sized first, so that the threads write disjoint entries.
+    if (tracking.size() < handles) {
+        tracking.resize(handles);
     }
+    mainSlots.clear();
+    mainSlots.reserve(scratchOrder.size());
+    AdviseHugePages(mainSlots.data(), sizeof(SlotShape) * scratchOrder.size());
+    mainSlots.resize(scratchOrder.size());
+    RunParts(threads, [&](unsigned part) {
+        const size_t begin = scratchObjects.size() * part / threads;
+        const size_t end = scratchObjects.size() * (part + 1) / threads;
+        for (size_t i = begin; i < end; ++i) {
+            GameObject& o = *scratchObjects[i];
+            mainSlots[scratchSlotOf[i]] = MakeSlot(o);
+            Place(o, Main, scratchSlotOf[i]);
+        }
+    });
     mainLive = scratchObjects.size();
     // The scratch arrays are only needed again at the next rebuild.
-    std::vector<SlotShape>().swap(scratchShapes);
     std::vector<uint32_t>().swap(scratchSlotOf);
     std::vector<BVHBox>().swap(scratchBoxes);
     std::vector<GameObject*>().swap(scratchObjects);
@@ -208,7 +249,7 @@ void WorldBVH::RebuildDelta() {
                 break;
         }
     }
-    deltaTree.Build(scratchBoxes, scratchOrder);
+    deltaTree.Build(scratchBoxes, scratchOrder, {BuildThreads(scratchBoxes.size())});
     deltaSlots.assign(scratchOrder.size(), nullptr);
     deltaShapes.assign(scratchOrder.size(), SlotShape{});
     for (size_t s = 0; s < scratchOrder.size(); ++s) {

@@ -12,6 +12,7 @@ ncl_add_test_area(WorldTests
     WorldBVHTests.cpp
     WorldBVHUpdateTests.cpp
     WorldBVHFilterTests.cpp
+    WorldBVHBuildTests.cpp
 )
 
 # The instruction-set files of the world query compile only their own functions for AVX2 and
