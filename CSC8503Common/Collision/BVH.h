@@ -71,10 +71,11 @@ namespace NCL::CSC8503 {
         static BVHRay Make(const float origin[3], const float direction[3], float margin);
     };
 
-    // Advises the kernel to back the whole 2 MiB pages within [p, p + bytes) with huge pages
-    // (Linux transparent huge pages; a no-op elsewhere). For large arrays about to be written for
-    // the first time: one fault per 2 MiB instead of one per 4 KiB.
-    void AdviseHugePages(const void* p, size_t bytes);
+    // For a large array about to be written in full for the first time (its memory possibly
+    // fresh from the kernel): on Linux, asks for transparent huge pages over it and maps all of
+    // its pages in one call (MADV_HUGEPAGE, MADV_POPULATE_WRITE) instead of a page fault per
+    // 4 KiB written; the contents are unchanged. A no-op elsewhere and for small arrays.
+    void PrepareForFirstWrite(const void* p, size_t bytes);
 
     // How BVH8::Build works (outside the class, so that it can be a default argument there).
     struct BVHBuildOptions {

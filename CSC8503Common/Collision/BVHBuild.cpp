@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdlib>
+#include <new>
 #include <memory>
 #include <thread>
 
@@ -154,6 +156,10 @@ namespace {
         return static_cast<int32_t>(nodeIndex);
     }
 
+    struct FreeDeleter {
+        void operator()(void* p) const { std::free(p); }
+    };
+
     // Runs fn(part) for part in [0, parts), part 0 on the calling thread.
     template <class Fn>
     void RunParts(unsigned parts, Fn&& fn) {
@@ -169,14 +175,21 @@ namespace {
     }
 }
 
-void NCL::CSC8503::AdviseHugePages(const void* p, size_t bytes) {
+void NCL::CSC8503::PrepareForFirstWrite(const void* p, size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    constexpr uintptr_t Huge = uintptr_t{2} << 20;
-    const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + Huge - 1) & ~(Huge - 1);
-    const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(Huge - 1);
-    if (end > begin) {
-        madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // advice only: failure is harmless
+    // Small arrays take few faults; the calls would cost about as much.
+    if (bytes < (size_t{64} << 10)) {
+        return;
     }
+    // The whole pages the range touches: the kernel backs each 2 MiB-aligned stretch of them with
+    // a huge page. Both calls are advice: a kernel without them leaves the faults to the writes.
+    constexpr uintptr_t Page = 4096;
+    const uintptr_t begin = reinterpret_cast<uintptr_t>(p) & ~(Page - 1);
+    const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + bytes + Page - 1) & ~(Page - 1);
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#if defined(MADV_POPULATE_WRITE)
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+#endif
 #else
     (void)p;
     (void)bytes;
@@ -193,10 +206,16 @@ void BVH8::Build(std::span<const BVHBox> boxes, std::vector<uint32_t>& order, co
     unsigned threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     threads = boxes.size() < MinParallelPrims ? 1u : std::min(threads, 64u);
 
-    // Every field is written below, so the array is left uninitialised.
-    std::unique_ptr<PrimRef[]> primArray(new PrimRef[n]);
+    // Every field is written below, so the array is left uninitialised. Whole 2 MiB pages, so
+    // that all of it can be huge pages (it lives only for the build).
+    constexpr size_t Huge = size_t{2} << 20;
+    const size_t primBytes = (sizeof(PrimRef) * n + Huge - 1) & ~(Huge - 1);
+    std::unique_ptr<PrimRef, FreeDeleter> primArray(static_cast<PrimRef*>(std::aligned_alloc(Huge, primBytes)));
+    if (!primArray) {
+        throw std::bad_alloc();
+    }
     PrimRef* prims = primArray.get();
-    AdviseHugePages(prims, sizeof(PrimRef) * n);
+    PrepareForFirstWrite(prims, primBytes);
     std::vector<Bounds> partBounds(threads);
     RunParts(threads, [&](unsigned part) {
         const uint32_t begin = static_cast<uint32_t>(uint64_t{n} * part / threads);
@@ -266,7 +285,7 @@ void BVH8::Build(std::span<const BVHBox> boxes, std::vector<uint32_t>& order, co
             leafCount += t.tree.leafRanges.size();
         }
         tree.nodes.reserve(nodeCount);
-        AdviseHugePages(tree.nodes.data(), sizeof(Node) * nodeCount);
+        PrepareForFirstWrite(tree.nodes.data(), sizeof(Node) * nodeCount);
         tree.leafRanges.reserve(leafCount);
         tree.leafParent.reserve(leafCount);
         Splice(tree, top, tasks, 0, NoPrimitive);
@@ -277,8 +296,10 @@ void BVH8::Build(std::span<const BVHBox> boxes, std::vector<uint32_t>& order, co
     // Leaf blocks and slots from the partitioned primitives, in leaf order.
     const size_t leafCount = tree.leafRanges.size();
     leaves.reserve(leafCount);
-    AdviseHugePages(leaves.data(), sizeof(Leaf) * leafCount);
+    PrepareForFirstWrite(leaves.data(), sizeof(Leaf) * leafCount);
     leaves.resize(leafCount);
+    order.reserve(leafCount * 4);
+    PrepareForFirstWrite(order.data(), sizeof(uint32_t) * leafCount * 4);
     order.resize(leafCount * 4);
     RunParts(threads, [&](unsigned part) {
         const size_t begin = leafCount * part / threads, end = leafCount * (part + 1) / threads;

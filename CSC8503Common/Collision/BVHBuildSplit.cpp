@@ -36,6 +36,23 @@ namespace {
         }
     };
 
+    // BVHBox::HalfArea of the box, bit for bit (the same products, summed in the same order)
+    // without leaving the registers.
+    float HalfArea(const Box4& b) {
+#if NCL_BVH_SSE2
+        const __m128 d = _mm_sub_ps(b.hi.v, b.lo.v);
+        if ((_mm_movemask_ps(_mm_cmpge_ps(d, _mm_setzero_ps())) & 7) != 7) {
+            return 0.0f;  // empty: max < min (or NaN) on some axis
+        }
+        const __m128 p = _mm_mul_ps(d, _mm_shuffle_ps(d, d, _MM_SHUFFLE(3, 0, 2, 1)));  // dx dy, dy dz, dz dx
+        const __m128 sum = _mm_add_ss(_mm_add_ss(p, _mm_shuffle_ps(p, p, _MM_SHUFFLE(1, 1, 1, 1))),
+                                      _mm_shuffle_ps(p, p, _MM_SHUFFLE(2, 2, 2, 2)));
+        return _mm_cvtss_f32(sum);
+#else
+        return b.Box().HalfArea();
+#endif
+    }
+
     // Splits prims[0..count) into two non-empty parts; returns the size of the first and the
     // parts' bounds. Binned SAH on centroids (Wald 2007): the plane between bins minimising
     // A_L N_L + A_R N_R, N counted in leaf blocks.
@@ -99,7 +116,7 @@ namespace {
             for (int b = Bins - 1; b > 0; --b) {
                 acc.Grow(binBox[a][b]);
                 n += binCount[a][b];
-                rightArea[b] = acc.Box().HalfArea();
+                rightArea[b] = HalfArea(acc);
                 rightCount[b] = n;
             }
             acc = Box4{};
@@ -112,7 +129,7 @@ namespace {
                 }
                 // Counted in leaf blocks, as Embree's block SAH: a split that leaves a part of
                 // 5 primitives costs two blocks, so splits fall at multiples of the leaf size.
-                const float cost = acc.Box().HalfArea() * static_cast<float>(Blocks(n)) +
+                const float cost = HalfArea(acc) * static_cast<float>(Blocks(n)) +
                                    rightArea[b + 1] * static_cast<float>(Blocks(rightCount[b + 1]));
                 if (cost < bestCost) {
                     bestCost = cost;

@@ -163,7 +163,7 @@ void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects)
     scratchBoxes.clear();
     scratchObjects.clear();
     scratchBoxes.reserve(objects.size());
-    AdviseHugePages(scratchBoxes.data(), sizeof(BVHBox) * objects.size());
+    PrepareForFirstWrite(scratchBoxes.data(), sizeof(BVHBox) * objects.size());
     scratchObjects.reserve(objects.size());
     always.clear();
     uint32_t handles = 0;
@@ -200,7 +200,7 @@ void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects)
     }
     mainSlots.clear();
     mainSlots.reserve(scratchOrder.size());
-    AdviseHugePages(mainSlots.data(), sizeof(SlotShape) * scratchOrder.size());
+    PrepareForFirstWrite(mainSlots.data(), sizeof(SlotShape) * scratchOrder.size());
     mainSlots.resize(scratchOrder.size());
     RunParts(threads, [&](unsigned part) {
         const size_t begin = scratchObjects.size() * part / threads;
