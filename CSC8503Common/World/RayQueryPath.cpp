@@ -106,3 +106,15 @@ bool NCL::CSC8503::SetRayQueryPath(RayQueryPath p) {
 const WorldBVHDetail::QueryPathFunctions& WorldBVHDetail::ActiveQueryPath() {
     return FunctionsOf(ActiveRayQueryPath());
 }
+
+namespace {
+    std::atomic<int> interleaveMode{static_cast<int>(BatchInterleave::Auto)};
+}
+
+void NCL::CSC8503::SetBatchInterleave(BatchInterleave mode) {
+    interleaveMode.store(static_cast<int>(mode), std::memory_order_relaxed);
+}
+
+BatchInterleave NCL::CSC8503::GetBatchInterleave() {
+    return static_cast<BatchInterleave>(interleaveMode.load(std::memory_order_relaxed));
+}

@@ -9,6 +9,7 @@
 //
 // NCL_RAY_QUERY_PATH=baseline|avx2|avx512 in the environment picks a path instead; one this build
 // or this CPU lacks is refused with a line on stderr and the choice falls back to the CPU's best.
+#include <cstddef>
 #include <cstdint>
 
 namespace NCL::CSC8503 {
@@ -23,4 +24,17 @@ namespace NCL::CSC8503 {
     // Makes `p` the path every later query takes (tests, benchmarks); false, and nothing changes,
     // when it is not available. Safe while other threads query: each query reads the choice once.
     bool SetRayQueryPath(RayQueryPath p);
+
+    // How RaycastClosestBatch (and RaycastPixels) answers a run of 16 rays that is not coherent
+    // enough for one packet: Never, one ray after the other; Always, their walks interleaved, one
+    // node each in turn, so that one ray's loads arrive while the others work
+    // (WorldBVHInterleave.inl); Auto (the default), interleaved when the main tree and its shape
+    // records pass BatchInterleaveAutoBytes. Answers are the same bit for bit in every mode. On
+    // this project's machine interleaving measured 0.9x at 100k objects (10 MB, within the
+    // last-level cache) and about 1.4x at 1M (105 MB); the threshold is the 32 MiB L3 of one
+    // chiplet of such a CPU (the system's own figure was not reliable there).
+    enum class BatchInterleave : uint8_t { Auto, Always, Never };
+    inline constexpr size_t BatchInterleaveAutoBytes = size_t{32} << 20;
+    void SetBatchInterleave(BatchInterleave mode);  // safe while other threads query
+    BatchInterleave GetBatchInterleave();
 }

@@ -64,6 +64,8 @@ namespace NCL::CSC8503 {
             const BVH8* deltaTree;
             const SlotShape* deltaShapes;
             std::span<GameObject* const> always;
+            // Incoherent rays of a batch walk interleaved (BatchInterleave, RayQueryPath.h).
+            bool interleave;
         };
     }
 

@@ -150,7 +150,9 @@ void TraversePacket(const BVH8& bvh, const BVHRay* rays, const Lanes* lanes, int
 // RaycastClosest for each of rays[0..count) (count <= PacketMaxRays, every ray valid), as one
 // packet when the rays allow it: every direction component with the same sign across the packet
 // (so the near planes agree) and the directions within 0.05 rad of the first (beyond that the
-// intervals pass too many boxes to pay); otherwise one ray at a time.
+// intervals pass too many boxes to pay); otherwise one ray at a time, or, when the structure is
+// larger than the last-level cache (QueryData::interleave), one walk per ray, interleaved
+// (WorldBVHInterleave.inl).
 void ClosestPacket(const WorldBVHDetail::QueryData& d, const Ray* rays, int count, const RaycastSettings& settings,
                    RayCollision* out, uint8_t* hit) {
     BVHRay br[PacketMaxRays];
@@ -165,8 +167,12 @@ void ClosestPacket(const WorldBVHDetail::QueryData& d, const Ray* rays, int coun
         }
     }
     if (!packet) {
-        for (int i = 0; i < count; ++i) {
-            hit[i] = Closest(d, rays[i], settings, out[i]) ? 1 : 0;
+        if (d.interleave) {
+            ClosestInterleaved(d, rays, count, settings, out, hit);
+        } else {
+            for (int i = 0; i < count; ++i) {
+                hit[i] = Closest(d, rays[i], settings, out[i]) ? 1 : 0;
+            }
         }
         return;
     }

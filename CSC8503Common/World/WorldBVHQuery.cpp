@@ -29,13 +29,17 @@ WorldBVH::SlotShape WorldBVH::MakeSlot(const GameObject& o) {
 }
 
 WorldBVHDetail::QueryData WorldBVH::Data() const {
-    return {&mainTree, mainSlots.data(), &deltaTree, deltaShapes.data(), always};
+    const BatchInterleave mode = GetBatchInterleave();
+    const bool big = mainTree.MemoryBytes() + mainSlots.size() * sizeof(SlotShape) > BatchInterleaveAutoBytes;
+    return {&mainTree, mainSlots.data(), &deltaTree, deltaShapes.data(), always,
+            mode == BatchInterleave::Always || (mode == BatchInterleave::Auto && big)};
 }
 
 // The baseline path: BVH.h's traversal with its 4-lane tests (SSE2, or plain C++).
 namespace NCL::CSC8503::WorldQueryBaseline {
     using Lanes = BVHDetail::RayLanes;
 #include "WorldBVHQuery.inl"
+#include "WorldBVHInterleave.inl"
 #include "WorldBVHPacket.inl"
 }
 

@@ -24,6 +24,7 @@ namespace NCL::CSC8503::WorldQueryAVX2 {
 #include "WorldBVHQueryLanes8.inl"
 #include "BVHTraverse.inl"
 #include "WorldBVHQuery.inl"
+#include "WorldBVHInterleave.inl"
 #include "WorldBVHPacket.inl"
 }
 

@@ -31,7 +31,10 @@ namespace RayQueryPathTests {
     // Restores the path chosen at start when a test ends, pass or fail.
     struct RestorePath {
         RayQueryPath initial = ActiveRayQueryPath();
-        ~RestorePath() { SetRayQueryPath(initial); }
+        ~RestorePath() {
+            SetRayQueryPath(initial);
+            NCL::CSC8503::SetBatchInterleave(NCL::CSC8503::BatchInterleave::Auto);
+        }
     };
 
     TEST(RayQueryPath, EveryPathTheCpuSupportsIsCompiledIn) {
@@ -116,8 +119,9 @@ namespace RayQueryPathTests {
 
     // The packet query (RaycastClosestBatch's runs of 16, RaycastPixels' 4x4 tiles) against
     // RaycastClosest one ray at a time, on every path: camera rays (coherent: one traversal per
-    // packet), a few of them replaced by rays in other directions (the packet's fallback), with
-    // filters and a limited reach, through the main and the delta tree.
+    // packet), a few of them replaced by rays in other directions, then rays in every direction
+    // (the packet's fallback, interleaved walks), with filters and a limited reach, through the
+    // main and the delta tree.
     TEST(RayQueryPath, PacketsGiveRaycastClosestsAnswersBitForBit) {
         const RestorePath restore;
         int compared = 0, hits = 0;
@@ -142,6 +146,10 @@ namespace RayQueryPathTests {
             for (int i = 0; i < 40; ++i) {  // a few incoherent packets
                 rays[size_t(UniformInt(rng, 0, int(rays.size()) - 1))] = Ray(RandomPoint(rng, 30.0f), RandomUnit(rng));
             }
+            // Then rays in every direction: no packet holds, each run of 16 is walked interleaved.
+            for (int i = 0; i < 1600; ++i) {
+                rays.push_back(Ray(RandomPoint(rng, 30.0f), RandomUnit(rng)));
+            }
             for (int variant = 0; variant < 3; ++variant) {
                 RaycastSettings settings;
                 if (variant == 1) {
@@ -156,16 +164,30 @@ namespace RayQueryPathTests {
                         continue;
                     }
                     const char* name = RayQueryPathName(p);
-                    std::vector<RayCollision> batchOut(rays.size()), pixelOut(rays.size());
-                    std::vector<uint8_t> batchHit(rays.size(), 2), pixelHit(rays.size(), 2);
+                    // The incoherent runs one ray at a time, then interleaved (the small world's
+                    // Auto would never interleave).
+                    std::vector<RayCollision> batchOut(rays.size()), pixelOut(rays.size()), interleavedOut(rays.size());
+                    std::vector<uint8_t> batchHit(rays.size(), 2), pixelHit(rays.size(), 2), interleavedHit(rays.size(), 2);
+                    NCL::CSC8503::SetBatchInterleave(NCL::CSC8503::BatchInterleave::Never);
                     w.world.RaycastClosestBatch(rays, batchOut, batchHit, settings, 1);
+                    NCL::CSC8503::SetBatchInterleave(NCL::CSC8503::BatchInterleave::Always);
+                    w.world.RaycastClosestBatch(rays, interleavedOut, interleavedHit, settings, 1);
+                    NCL::CSC8503::SetBatchInterleave(NCL::CSC8503::BatchInterleave::Auto);
                     w.world.RaycastPixels(camera, screen, 0, 0, width, height, pixelOut, pixelHit, settings, 1);
+                    ASSERT_EQ(pixelHit[size_t(width * height)], 2) << "RaycastPixels wrote past its rectangle";
                     for (size_t i = 0; i < rays.size(); ++i) {
                         RayCollision want;
                         const bool found = w.world.RaycastClosest(rays[i], want, settings);
                         ASSERT_EQ(batchHit[i], found ? 1 : 0) << name << " batch ray " << i;
+                        ASSERT_EQ(interleavedHit[i], found ? 1 : 0) << name << " interleaved batch ray " << i;
                         if (found) {
                             ASSERT_TRUE(SameBits(batchOut[i], want)) << name << " batch ray " << i;
+                            ASSERT_TRUE(SameBits(interleavedOut[i], want)) << name << " interleaved batch ray " << i;
+                        }
+                        ++compared;
+                        hits += found;
+                        if (i >= size_t(width * height)) {
+                            continue;
                         }
                         const Ray pixelRay = NCL::CSC8503::CollisionDetection::BuildRayFromMouse(
                             camera, NCL::Maths::Vector2(float(i % width) + 0.5f, float(i / width) + 0.5f), screen);
@@ -175,8 +197,6 @@ namespace RayQueryPathTests {
                         if (foundPixel) {
                             ASSERT_TRUE(SameBits(pixelOut[i], wantPixel)) << name << " pixel " << i;
                         }
-                        ++compared;
-                        hits += found;
                     }
                 }
             }
