@@ -23,6 +23,8 @@ namespace {
             "  --embree-packets P  tiles (default: 4x2 or 4x4 pixels) or rows (8 or 16 consecutive pixels of\n"
             "                      a row): the camera ray packets of the Embree user-geometry rows, and the\n"
             "                      order ours batch rows get the camera rays in (4x4 tiles, or rows)\n"
+            "  --batch-interleave M  how ours batch rows walk incoherent rays: auto (default: interleaved\n"
+            "                      when the structure passes 32 MiB), always or never\n"
             "  --no-bullet-optimize  leave Bullet's dbvt as built by insertion (default: optimize())\n"
             "  --bullet-gjk        Bullet's GJK ray/convex cast instead of its default sub-simplex one\n"
             "  --seed N            scene and ray seed\n"
@@ -98,6 +100,13 @@ std::optional<Options> RaycastBench::ParseOptions(int argc, char** argv) {
                     return std::nullopt;
                 }
                 o.embreeTiles = v == "tiles";
+            } else if (a == "--batch-interleave") {
+                o.batchInterleave = value(i);
+                if (o.batchInterleave != "auto" && o.batchInterleave != "always" && o.batchInterleave != "never") {
+                    std::fprintf(stderr, "raycast-bench: --batch-interleave: auto, always or never, got '%s'\n",
+                                 o.batchInterleave.c_str());
+                    return std::nullopt;
+                }
             } else if (a == "--no-bullet-optimize") {
                 o.bulletOptimise = false;
             } else if (a == "--bullet-gjk") {

@@ -26,6 +26,7 @@ namespace RaycastBench {
         bool skipMesh = false;        // the triangle-mesh scenes (MeshBench.cpp)
         bool skipPaths = false;       // the forced query-path rows (avx2, baseline)
         bool embreeTiles = true;      // camera packets as screen tiles (4x2, 4x4), else consecutive row pixels
+        std::string batchInterleave = "auto";  // auto, always or never (NCL::CSC8503::BatchInterleave)
         std::size_t meshTriangles = 262144;  // the generated mesh's triangle count (about)
         std::uint64_t seed = 0x5EED0005ull;
         std::string commandLine;

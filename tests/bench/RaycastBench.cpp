@@ -143,8 +143,15 @@ int main(int argc, char** argv) {
                 CpuClockOverheadSeconds() * 1e9);
     // The path the world query chose at start (RayQueryPath.h; NCL_RAY_QUERY_PATH can force one).
     const RayQueryPath bestPath = ActiveRayQueryPath();
-    std::printf("World query path: %s (the forced-path rows run the others on the same world).\n",
-                RayQueryPathName(bestPath));
+    NCL::CSC8503::SetBatchInterleave(o.batchInterleave == "always"  ? NCL::CSC8503::BatchInterleave::Always
+                                     : o.batchInterleave == "never" ? NCL::CSC8503::BatchInterleave::Never
+                                                                    : NCL::CSC8503::BatchInterleave::Auto);
+    std::printf("World query path: %s (the forced-path rows run the others on the same world). Batch rows: "
+                "camera rays in 16-ray packets of 4x4 tiles; incoherent runs of 16 walked %s.\n",
+                RayQueryPathName(bestPath),
+                o.batchInterleave == "always"  ? "interleaved (--batch-interleave always)"
+                : o.batchInterleave == "never" ? "one ray at a time (--batch-interleave never)"
+                                               : "interleaved when the structure passes 32 MiB, else one at a time");
     const bool avx512 = CpuHasAvx512();
     if (!avx512) {
         std::printf("No AVX-512F on this CPU: the rtcIntersect16 rows are skipped.\n");
