@@ -160,28 +160,71 @@ void WorldBVH::MarkDirty(GameObject& o) {
 // ---- Building and refitting ---------------------------------------------------------------------
 
 void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects) {
+    // The objects' boxes, on the build's threads: each part of the list writes its finite ones
+    // from its own start, then the parts are moved together, in input order as one pass would.
+    const size_t n = objects.size();
+    const unsigned gatherThreads = BuildThreads(n);
     scratchBoxes.clear();
     scratchObjects.clear();
-    scratchBoxes.reserve(objects.size());
-    PrepareForFirstWrite(scratchBoxes.data(), sizeof(BVHBox) * objects.size());
-    scratchObjects.reserve(objects.size());
-    always.clear();
+    scratchBoxes.reserve(n);
+    PrepareForFirstWrite(scratchBoxes.data(), sizeof(BVHBox) * n);
+    scratchBoxes.resize(n);
+    scratchObjects.resize(n);
+    struct Part {
+        size_t finite = 0;
+        uint32_t handles = 0;
+        std::vector<GameObject*> unbounded, empty;
+    };
+    std::vector<Part> parts(gatherThreads);
+    RunParts(gatherThreads, [&](unsigned part) {
+        Part& pt = parts[part];
+        const size_t begin = n * part / gatherThreads, end = n * (part + 1) / gatherThreads;
+        size_t k = begin;
+        for (size_t i = begin; i < end; ++i) {
+            GameObject& o = *objects[i];
+            pt.handles = std::max(pt.handles, o.GetWorldHandle() + 1);
+            BVHBox box;
+            switch (ObjectWorldBox(o, box)) {
+                case BoundsKind::Finite:
+                    scratchBoxes[k] = box;
+                    scratchObjects[k++] = &o;
+                    break;
+                case BoundsKind::Unbounded:
+                    pt.unbounded.push_back(&o);
+                    break;
+                case BoundsKind::Empty:
+                    pt.empty.push_back(&o);
+                    break;
+            }
+        }
+        pt.finite = k - begin;
+    });
+    size_t finite = 0;
     uint32_t handles = 0;
-    for (const auto& p : objects) {
-        GameObject& o = *p;
-        handles = std::max(handles, o.GetWorldHandle() + 1);
-        BVHBox box;
-        switch (ObjectWorldBox(o, box)) {
-            case BoundsKind::Finite:
-                scratchBoxes.push_back(box);
-                scratchObjects.push_back(&o);
-                break;
-            case BoundsKind::Unbounded:
-                PushAlways(o);
-                break;
-            case BoundsKind::Empty:
-                Place(o, Parked, 0);
-                break;
+    for (unsigned part = 0; part < gatherThreads; ++part) {
+        const size_t begin = n * part / gatherThreads;
+        if (begin != finite) {  // forwards: the destination lies before the source
+            std::copy_n(scratchBoxes.begin() + static_cast<ptrdiff_t>(begin), parts[part].finite,
+                        scratchBoxes.begin() + static_cast<ptrdiff_t>(finite));
+            std::copy_n(scratchObjects.begin() + static_cast<ptrdiff_t>(begin), parts[part].finite,
+                        scratchObjects.begin() + static_cast<ptrdiff_t>(finite));
+        }
+        finite += parts[part].finite;
+        handles = std::max(handles, parts[part].handles);
+    }
+    scratchBoxes.resize(finite);
+    scratchObjects.resize(finite);
+    // The tracking table is sized first, so that the threads below write disjoint entries.
+    if (tracking.size() < handles) {
+        tracking.resize(handles);
+    }
+    always.clear();
+    for (const Part& pt : parts) {
+        for (GameObject* o : pt.unbounded) {
+            PushAlways(*o);
+        }
+        for (GameObject* o : pt.empty) {
+            Place(*o, Parked, 0);
         }
     }
     const unsigned threads = BuildThreads(scratchObjects.size());
@@ -194,10 +237,7 @@ void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects)
     }
     // Padding slots stay empty; each object's copy is made from the object in input (world-ID,
     // usually allocation) order and stored at its slot, so that no pass chases objects in slot
-    // order. The tracking table is sized first, so that the threads write disjoint entries.
-    if (tracking.size() < handles) {
-        tracking.resize(handles);
-    }
+    // order.
     mainSlots.clear();
     mainSlots.reserve(scratchOrder.size());
     PrepareForFirstWrite(mainSlots.data(), sizeof(SlotShape) * scratchOrder.size());

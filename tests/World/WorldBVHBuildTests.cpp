@@ -102,10 +102,18 @@ TEST(WorldBVHBuild, FilledFromEmpty_ChangesBeforeTheFirstQuery_EqualExhaustive) 
         }
     }
     added[2]->SetBoundingVolume(nullptr);
+    // A few that cannot be boxed (a huge position: non-finite bounds), tested by every ray.
+    for (size_t i = 3; i < added.size(); i += 4000) {  // none of these was removed (i % 7 != 0)
+        if (!added[i]->GetBoundingVolume()) {
+            added[i]->SetBoundingVolume(std::make_unique<SphereVolume>(1.0f));
+        }
+        added[i]->GetTransform().SetPosition(Vector3(3e38f, 0.0f, 0.0f));
+    }
     EXPECT_EQ(Mismatches(world, rng, 80.0f, 300), 0);
     const auto stats = world.GetAccelerationStats();
     EXPECT_EQ(stats.fullBuilds, 1u);
     EXPECT_EQ(stats.deltaObjects, 0u);
+    EXPECT_EQ(stats.alwaysObjects, 3u);
 }
 
 TEST(WorldBVHBuild, EverythingRemovedThenRefilled_EqualsExhaustive) {
