@@ -21,6 +21,7 @@ add_executable(raycast-bench
     AllocationCounter.cpp
     BenchMachine.cpp
     BenchReport.cpp
+    BenchSummary.cpp
     OursEngine.cpp
     BulletEngine.cpp
     EmbreeEngine.cpp

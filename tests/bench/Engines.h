@@ -27,6 +27,7 @@ namespace RaycastBench {
         std::int64_t accelBytes = 0;     // heap held by the acceleration structure
         std::int64_t buildPeakBytes = 0; // highest extra heap during the build
         std::int64_t reportedBytes = -1; // the structure's own count of its bytes, -1 if it has none
+        std::int64_t reportedTreeBytes = -1;  // of which the tree (ours: nodes and leaf boxes, not the shape records)
         std::string accelSource;         // how accelBytes was obtained
     };
 

@@ -77,11 +77,12 @@ using namespace NCL::Maths;
         }
 
         template <class W>
-        std::int64_t StructureBytes(const W& world) {
+        std::int64_t StructureBytes(const W& world, bool treeOnly = false) {
             if constexpr (HasStructureBytes<W>) {
-                return static_cast<std::int64_t>(world.GetAccelerationStats().bytes);
+                const auto stats = world.GetAccelerationStats();
+                return static_cast<std::int64_t>(treeOnly ? stats.treeBytes : stats.bytes);
             } else {
-                (void)world;
+                (void)world, (void)treeOnly;
                 return -1;
             }
         }
@@ -143,6 +144,7 @@ using namespace NCL::Maths;
         stats.sceneBytes += impl->world.ObjectListBytes();
         stats.buildPeakBytes = ReadHeap().peakBytes - peakBase;
         stats.reportedBytes = StructureBytes(impl->world);
+        stats.reportedTreeBytes = StructureBytes(impl->world, true);
         stats.accelSource = std::string("counted heap across ") + how + ", minus the object list";
         impl->staged.clear();
         impl->staged.shrink_to_fit();
