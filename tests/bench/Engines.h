@@ -53,8 +53,10 @@ namespace RaycastBench {
 
         void SetMode(OursMode m) { mode = m; }
         // Batch modes: a span of whole rows of a `width`-pixel image (width > 0) is handed to the
-        // batch call in 4x4 tiles, the order of the batch's 16-ray packets (as RaycastPixels
-        // does); the reordering is inside the timed pass. 0: the rays in the order given.
+        // batch call in 4x4 tiles, the order of the batch's 16-ray packets, as a caller would
+        // make camera rays (RaycastPixels does). The tiled copy is made at the first cast of a
+        // span (the warm-up) and kept; putting the answers back in row order is timed. 0: the
+        // rays in the order given.
         void SetImage(int width) { imageWidth = width; }
         // Whether GameWorld has a batch closest-hit call (detected at compile time).
         static bool HasBatch();

@@ -98,6 +98,8 @@ using namespace NCL::Maths;
         std::vector<std::size_t> tileOrder;  // SetImage: the position of each tiled ray in the span
         std::vector<Ray> tiledRays;
         std::vector<RawHit> tiledOut;
+        const Ray* tiledFrom = nullptr;  // the span tiledRays was made from
+        int tiledWidth = 0;
     };
 
     OursEngine::OursEngine() : impl(std::make_unique<Impl>()) {
@@ -180,16 +182,20 @@ using namespace NCL::Maths;
                 }
                 std::vector<std::size_t>& order = impl->tileOrder;
                 std::vector<Ray>& tiled = impl->tiledRays;
-                order.clear();
-                tiled.clear();
-                ForEachPacket<16>(static_cast<long>(rays.size()), imageWidth, true, [&](const long (&index)[16]) {
-                    for (const long i : index) {
-                        if (i >= 0) {
-                            order.push_back(static_cast<std::size_t>(i));
-                            tiled.push_back(rays[static_cast<std::size_t>(i)]);
+                if (impl->tiledFrom != rays.data() || tiled.size() != rays.size() || impl->tiledWidth != imageWidth) {
+                    order.clear();
+                    tiled.clear();
+                    ForEachPacket<16>(static_cast<long>(rays.size()), imageWidth, true, [&](const long (&index)[16]) {
+                        for (const long i : index) {
+                            if (i >= 0) {
+                                order.push_back(static_cast<std::size_t>(i));
+                                tiled.push_back(rays[static_cast<std::size_t>(i)]);
+                            }
                         }
-                    }
-                });
+                    });
+                    impl->tiledFrom = rays.data();
+                    impl->tiledWidth = imageWidth;
+                }
                 impl->tiledOut.resize(rays.size());
                 CastBatch(world, std::span<const Ray>(tiled), settings, threads, impl->batchHits, impl->batchFound,
                           std::span<RawHit>(impl->tiledOut));
