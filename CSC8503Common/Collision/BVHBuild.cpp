@@ -90,19 +90,20 @@ namespace {
     };
 
     // Ranges above `taskSize` primitives are split further at the top; smaller ones become tasks.
-    int32_t ExpandTop(PrimRef* prims, const Range& r, int depth, uint32_t taskSize, std::vector<TopNode>& top,
-                      std::vector<Task>& tasks) {
+    // `threads` bin the top's large ranges.
+    int32_t ExpandTop(PrimRef* prims, const Range& r, int depth, uint32_t taskSize, unsigned threads,
+                      std::vector<TopNode>& top, std::vector<Task>& tasks) {
         const int32_t index = static_cast<int32_t>(top.size());
         top.emplace_back();
         TopNode t;
         t.depth = depth;
-        t.n = SplitNode(prims, r.begin, r.end, r.bounds, depth, t.ch);
+        t.n = SplitNode(prims, r.begin, r.end, r.bounds, depth, t.ch, threads);
         for (int i = 0; i < t.n; ++i) {
             const Range& c = t.ch[i];
             if (c.Count() <= BVH8::LeafSize) {
                 t.kid[i] = -1;
             } else if (c.Count() > taskSize) {
-                t.kid[i] = ExpandTop(prims, c, depth + 1, taskSize, top, tasks);
+                t.kid[i] = ExpandTop(prims, c, depth + 1, taskSize, threads, top, tasks);
             } else {
                 t.kid[i] = -2 - static_cast<int32_t>(tasks.size());
                 tasks.push_back({c, depth + 1, {}});
@@ -256,7 +257,7 @@ void BVH8::Build(std::span<const BVHBox> boxes, std::vector<uint32_t>& order, co
         // Enough tasks that the threads, taking the largest first, finish close together.
         std::vector<TopNode> top;
         std::vector<Task> tasks;
-        ExpandTop(prims, root, 0, std::max<uint32_t>(n / (2 * threads), 4 * LeafSize), top, tasks);
+        ExpandTop(prims, root, 0, std::max<uint32_t>(n / (2 * threads), 4 * LeafSize), threads, top, tasks);
         std::vector<uint32_t> byCost(tasks.size());
         for (uint32_t i = 0; i < byCost.size(); ++i) {
             byCost[i] = i;

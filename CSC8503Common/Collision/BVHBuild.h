@@ -72,7 +72,7 @@ namespace NCL::CSC8503::BVHBuildDetail {
     // Splits a node's range [begin, end) of prims into up to NodeWidth children (ranges of prims,
     // which it partitions in place) by splitting the largest-area child with more than LeafSize
     // primitives until there are NodeWidth; returns the child count. A function of the range's
-    // primitives and the depth only.
+    // primitives and the depth only; `threads` may bin its large ranges.
     int SplitNode(PrimRef* prims, uint32_t begin, uint32_t end, const Bounds& bounds, int depth,
-                  Range (&ch)[BVH8::NodeWidth]);
+                  Range (&ch)[BVH8::NodeWidth], unsigned threads = 1);
 }

@@ -2,6 +2,8 @@
 #include "BVHBuild.h"
 
 #include <algorithm>
+#include <thread>
+#include <vector>
 
 using namespace NCL::CSC8503;
 using namespace NCL::CSC8503::BVHBuildDetail;
@@ -36,6 +38,37 @@ namespace {
         }
     };
 
+    // Ranges of at least this many primitives are binned on several threads (at the top of a
+    // parallel build): below it a thread's start costs about what it saves.
+    constexpr uint32_t MinParallelBinPrims = 32768;
+
+    // The 3 x Bins bins of one split: per axis and bin, the primitives' count and boxes' union.
+    struct BinSet {
+        Box4 box[3][Bins];
+        uint32_t count[3][Bins] = {};
+        void Add(const Binner& binner, const PrimRef* prims, uint32_t n) {
+            for (uint32_t i = 0; i < n; ++i) {
+                const PrimRef& p = prims[i];
+                alignas(16) int b[4];
+                binner.Bin(p, b);
+                const F4 lo = BVHDetail::Load(p.lo), hi = BVHDetail::Load(p.hi);
+                for (int a = 0; a < 3; ++a) {
+                    count[a][b[a]]++;
+                    box[a][b[a]].lo = BVHDetail::Min(box[a][b[a]].lo, lo);
+                    box[a][b[a]].hi = BVHDetail::Max(box[a][b[a]].hi, hi);
+                }
+            }
+        }
+        void Merge(const BinSet& o) {
+            for (int a = 0; a < 3; ++a) {
+                for (int b = 0; b < Bins; ++b) {
+                    count[a][b] += o.count[a][b];
+                    box[a][b].Grow(o.box[a][b]);
+                }
+            }
+        }
+    };
+
     // BVHBox::HalfArea of the box, bit for bit (the same products, summed in the same order)
     // without leaving the registers.
     float HalfArea(const Box4& b) {
@@ -56,7 +89,8 @@ namespace {
     // Splits prims[0..count) into two non-empty parts; returns the size of the first and the
     // parts' bounds. Binned SAH on centroids (Wald 2007): the plane between bins minimising
     // A_L N_L + A_R N_R, N counted in leaf blocks.
-    uint32_t SplitRange(PrimRef* idx, uint32_t count, bool median, const Bounds& bounds, Bounds& leftB, Bounds& rightB) {
+    uint32_t SplitRange(PrimRef* idx, uint32_t count, bool median, const Bounds& bounds, unsigned threads,
+                        Bounds& leftB, Bounds& rightB) {
         alignas(16) float cmin[4], cmax[4];
         BVHDetail::Store(cmin, bounds.centroids.lo);
         BVHDetail::Store(cmax, bounds.centroids.hi);
@@ -90,19 +124,31 @@ namespace {
             binner.scale[a] = extent > 0.0f ? static_cast<float>(Bins) * (1.0f - 1e-6f) / extent : 0.0f;
         }
         binner.cmin[3] = binner.scale[3] = 0.0f;
-        Box4 binBox[3][Bins];
-        uint32_t binCount[3][Bins] = {};
-        for (uint32_t i = 0; i < count; ++i) {
-            const PrimRef& p = idx[i];
-            alignas(16) int b[4];
-            binner.Bin(p, b);
-            const F4 lo = BVHDetail::Load(p.lo), hi = BVHDetail::Load(p.hi);
-            for (int a = 0; a < 3; ++a) {
-                binCount[a][b[a]]++;
-                binBox[a][b[a]].lo = BVHDetail::Min(binBox[a][b[a]].lo, lo);
-                binBox[a][b[a]].hi = BVHDetail::Max(binBox[a][b[a]].hi, hi);
+        BinSet set;
+        const unsigned parts = count >= MinParallelBinPrims ? std::max(1u, threads) : 1u;
+        if (parts == 1) {
+            set.Add(binner, idx, count);
+        } else {
+            // Counts add and boxes take minima and maxima, so the merged bins are those of one
+            // pass whatever the split of the range.
+            std::vector<BinSet> partial(parts - 1);
+            std::vector<std::thread> helpers;
+            helpers.reserve(parts - 1);
+            for (unsigned t = 1; t < parts; ++t) {
+                const uint32_t b = static_cast<uint32_t>(uint64_t{count} * t / parts);
+                const uint32_t e = static_cast<uint32_t>(uint64_t{count} * (t + 1) / parts);
+                helpers.emplace_back([&, t, b, e]() { partial[t - 1].Add(binner, idx + b, e - b); });
+            }
+            set.Add(binner, idx, static_cast<uint32_t>(count / parts));
+            for (std::thread& h : helpers) {
+                h.join();
+            }
+            for (const BinSet& p : partial) {
+                set.Merge(p);
             }
         }
+        Box4 (&binBox)[3][Bins] = set.box;
+        uint32_t (&binCount)[3][Bins] = set.count;
         float bestCost = Inf;
         int bestAxis = -1, bestSplit = 0;
         for (int a = 0; a < 3; ++a) {
@@ -182,7 +228,7 @@ namespace {
 }
 
 int BVHBuildDetail::SplitNode(PrimRef* prims, uint32_t begin, uint32_t end, const Bounds& bounds, int depth,
-                              Range (&ch)[BVH8::NodeWidth]) {
+                              Range (&ch)[BVH8::NodeWidth], unsigned threads) {
     int n = 1;
     ch[0] = {begin, end, bounds, bounds.box.Box().HalfArea()};
     while (n < static_cast<int>(BVH8::NodeWidth)) {
@@ -197,7 +243,8 @@ int BVHBuildDetail::SplitNode(PrimRef* prims, uint32_t begin, uint32_t end, cons
         }
         const Range r = ch[pick];
         Range a{r.begin, 0, {}, 0.0f}, b{0, r.end, {}, 0.0f};
-        a.end = b.begin = r.begin + SplitRange(prims + r.begin, r.Count(), depth > MaxSAHDepth, r.bounds, a.bounds, b.bounds);
+        a.end = b.begin = r.begin + SplitRange(prims + r.begin, r.Count(), depth > MaxSAHDepth, r.bounds, threads,
+                                                  a.bounds, b.bounds);
         a.area = a.bounds.box.Box().HalfArea();
         b.area = b.bounds.box.Box().HalfArea();
         ch[pick] = a;
