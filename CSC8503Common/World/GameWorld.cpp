@@ -36,6 +36,12 @@ GameObject* GameWorld::AddGameObject(std::unique_ptr<GameObject> o) {
         ++nextHandle;
     }
     o->SetObserver(this, handle);
+    if (gameObjects.size() == gameObjects.capacity()) {
+        // Doubled as push_back would, the new block's pages mapped in one call instead of a page
+        // fault per 4 KiB as the list fills (PrepareForFirstWrite, BVH.h).
+        gameObjects.reserve(std::max<size_t>(16, 2 * gameObjects.capacity()));
+        PrepareForFirstWrite(gameObjects.data(), sizeof(gameObjects[0]) * gameObjects.capacity());
+    }
     gameObjects.push_back(std::move(o));
     accel.Add(*gameObjects.back());
     return gameObjects.back().get();

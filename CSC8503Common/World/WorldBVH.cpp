@@ -33,6 +33,11 @@ namespace {
 WorldBVH::Tracking& WorldBVH::Track(const GameObject& o) {
     const uint32_t h = o.GetWorldHandle();
     if (h >= tracking.size()) {
+        if (h >= tracking.capacity()) {
+            // Doubled as resize would, the new block's pages mapped in one call (BVH.h).
+            tracking.reserve(std::max<size_t>(2 * tracking.capacity(), static_cast<size_t>(h) + 1));
+            PrepareForFirstWrite(tracking.data(), sizeof(Tracking) * tracking.capacity());
+        }
         tracking.resize(static_cast<size_t>(h) + 1);
     }
     return tracking[h];
