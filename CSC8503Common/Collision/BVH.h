@@ -106,7 +106,7 @@ namespace NCL::CSC8503 {
         static_assert(sizeof(Leaf) == 96, "a leaf block is a line and a half");
 
         // Deepest tree Traverse's fixed stack holds (NodeWidth - 1 entries per level); the build
-        // keeps every tree within it (BVH.cpp: SAH splits, then medians).
+        // keeps every tree within it (BVHBuild.h: SAH splits, then medians).
         static constexpr int MaxDepth = 80;
 
         // What one traversal did (TraverseCounted): nodes whose children were box-tested, leaf
