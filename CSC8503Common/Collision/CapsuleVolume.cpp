@@ -58,7 +58,7 @@ bool CollisionDetection::RayCapsuleIntersection(const Ray& r, const Pose& worldP
     }
     const Vector3 p = o + d * best;
     const Vector3 normal = RayTestSupport::NormalOr(p - Vector3(0.0f, Clamp(p.y, -h, h), 0.0f), -d);
-    return RayHitRecord::Record(collision, best, r.PointAt(best), local.toWorld * normal);
+    return RayHitRecord::Record(collision, best, r.PointAt(best), local.ToWorld() * normal);
 }
 
 bool CapsuleVolume::Raycast(const Ray& r, const Pose& pose, RayCollision& collision, bool hitFromInside) const {

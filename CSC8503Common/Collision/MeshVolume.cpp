@@ -19,7 +19,7 @@ bool CollisionDetection::RayMeshIntersection(const Ray& r, const Pose& worldPose
         return false;
     }
     return RayHitRecord::Record(collision, localHit.rayDistance, r.PointAt(localHit.rayDistance),
-                                local.toWorld * localHit.normal);
+                                local.ToWorld() * localHit.normal);
 }
 
 bool MeshVolume::Raycast(const Ray& r, const Pose& pose, RayCollision& collision, bool /*hitFromInside*/) const {

@@ -134,8 +134,9 @@ bool CollisionDetection::RayOBBIntersection(const Ray& r, const Vector3& boxPos,
     if (!RayBoxIntersection(Ray(local.origin, local.direction), Vector3(), halfDims, localHit, hitFromInside)) {
         return false;
     }
+    const Matrix3 toWorld = local.ToWorld();
     const Vector3 normal = localHit.rayDistance == 0.0f && localHit.normal == -local.direction
                                ? -r.GetDirection()  // the inside rule, exactly in world space
-                               : local.toWorld * localHit.normal;
-    return RayHitRecord::Record(collision, localHit.rayDistance, local.toWorld * localHit.collidedAt + boxPos, normal);
+                               : toWorld * localHit.normal;
+    return RayHitRecord::Record(collision, localHit.rayDistance, toWorld * localHit.collidedAt + boxPos, normal);
 }

@@ -62,17 +62,20 @@ namespace NCL::CSC8503::RayTestSupport {
     // A ray moved into a body's frame, as the tutorial's RayOBBIntersection does it: origin
     // relative to the body position, both rotated by the conjugate orientation. Rotation keeps
     // lengths, so distances along the local ray are world distances.
+    // The matrix back to world space is made only when asked for (ToWorld()), after a hit: most
+    // tests miss, and it is the same matrix either way.
     struct LocalRay {
-        Maths::Matrix3 toWorld;
+        Maths::Quaternion orientation;
         Maths::Vector3 origin;
         Maths::Vector3 direction;
 
         LocalRay(const Ray& r, const Maths::Vector3& position, const Maths::Quaternion& orientation)
-            : toWorld(orientation) {
+            : orientation(orientation) {
             const Maths::Matrix3 toLocal(orientation.Conjugate());
             origin = toLocal * (r.GetPosition() - position);
             direction = (toLocal * r.GetDirection()).Normalised();
         }
         LocalRay(const Ray& r, const Pose& pose) : LocalRay(r, pose.position, pose.orientation) {}
+        Maths::Matrix3 ToWorld() const { return Maths::Matrix3(orientation); }
     };
 }
