@@ -170,7 +170,6 @@ namespace NCL::CSC8503 {
         std::vector<BVHBox> scratchBoxes;
         std::vector<GameObject*> scratchObjects;
         std::vector<uint32_t> scratchOrder;
-        std::vector<SlotShape> scratchShapes;
         std::vector<uint32_t> scratchSlotOf;
     };
 }
