@@ -273,6 +273,7 @@ namespace NCL::CSC8503 {
                 return LessEqualMask(tn, tf);
             }
             // The Lanes interface of BVHTraverse.inl: two four-lane tests per node.
+            static constexpr bool VisitSetBits = false;
             uint32_t TestNode(const BVH8::Node& n, float tmax, float* tNear) const {
                 uint32_t mask = 0;
                 for (uint32_t h = 0; h < BVH8::NodeWidth; h += 4) {

@@ -9,7 +9,12 @@
 //   explicit Lanes(const BVHRay&);
 //   uint32_t TestNode(const BVH8::Node&, float tmax, float tNear[8]) const;  // bit i: lane i passed
 //   uint32_t TestLeaf(const BVH8::Leaf&, float tmax, float tNear[4]) const;
-// with the contract of BVHDetail::RayLanes::Test (entry distance in tNear, 32-byte aligned).
+// with the contract of BVHDetail::RayLanes::Test (entry distance in tNear, 32-byte aligned), and
+//   static constexpr bool VisitSetBits;
+// how the passed lanes are walked (in lane order either way): true, jumping from set bit to set
+// bit (count trailing zeros); false, stepping through the lanes. Measured on this project's
+// machine: jumping is about 10% faster for incoherent rays on the 8-lane paths, stepping about
+// 10-20% faster for camera rays and for the mesh BVH with the 4-lane test.
 
 // Starts loading a child (node or leaf block) into the cache.
 inline void BVH8PrefetchChild(const BVH8& bvh, int32_t ref) {
@@ -61,8 +66,7 @@ bool TraverseBVH8(const BVH8& bvh, const BVHRay& ray, float& tmax, Fn&& fn, Pre&
                 // farthest first and descend into the nearest.
                 Entry hit[Width];
                 int count = 0;
-                for (; mask != 0; mask &= mask - 1) {
-                    const uint32_t i = static_cast<uint32_t>(__builtin_ctz(mask));
+                auto lane = [&](uint32_t i) {
                     const int32_t child = node.child[i];
                     (BVH8PrefetchChild)(bvh, child);  // parenthesised: no ADL, this namespace's copy
                     if (child < 0) {
@@ -76,6 +80,17 @@ bool TraverseBVH8(const BVH8& bvh, const BVHRay& ray, float& tmax, Fn&& fn, Pre&
                         --j;
                     }
                     hit[j] = e;
+                };
+                if constexpr (Lanes::VisitSetBits) {
+                    for (uint32_t bits = mask; bits != 0; bits &= bits - 1) {
+                        lane(static_cast<uint32_t>(__builtin_ctz(bits)));
+                    }
+                } else {
+                    for (uint32_t i = 0; i < Width; ++i) {
+                        if (mask & (1u << i)) {
+                            lane(i);
+                        }
+                    }
                 }
                 assert(sp + count - 1 <= StackSize && "deeper than the build allows (MaxDepth)");
                 for (int i = 0; i < count - 1; ++i) {
@@ -91,13 +106,25 @@ bool TraverseBVH8(const BVH8& bvh, const BVHRay& ray, float& tmax, Fn&& fn, Pre&
             if constexpr (Count) {
                 ++counters->leaves;
             }
-            for (; mask != 0; mask &= mask - 1) {
-                const uint32_t i = static_cast<uint32_t>(__builtin_ctz(mask));
-                if (tn[i] <= tmax) {  // tmax may have shrunk since the block was tested
+            // tmax may have shrunk since the block was tested.
+            auto lane = [&](uint32_t i) -> bool {
+                if (tn[i] <= tmax) {
                     if constexpr (Count) {
                         ++counters->primitives;
                     }
-                    if (fn(leaf * 4 + i, tmax)) {
+                    return fn(leaf * 4 + i, tmax);
+                }
+                return false;
+            };
+            if constexpr (Lanes::VisitSetBits) {
+                for (uint32_t bits = mask; bits != 0; bits &= bits - 1) {
+                    if (lane(static_cast<uint32_t>(__builtin_ctz(bits)))) {
+                        return true;
+                    }
+                }
+            } else {
+                for (uint32_t i = 0; i < 4; ++i) {
+                    if ((mask & (1u << i)) && lane(i)) {
                         return true;
                     }
                 }

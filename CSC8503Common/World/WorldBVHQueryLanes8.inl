@@ -5,6 +5,7 @@
 // BVHDetail::RayLanes's test on eight lanes at once: the same operations in the same order, so
 // the same lanes pass with the same entry distances.
 struct Lanes {
+    static constexpr bool VisitSetBits = true;  // BVHTraverse.inl
     __m256 on[3], of[3], in[3], inf[3];
     int nr[3], fr[3];
     explicit Lanes(const BVHRay& r) {
