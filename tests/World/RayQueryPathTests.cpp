@@ -10,7 +10,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstring>
 
 namespace RayQueryPathTests {
     using namespace WorldRaycastPropertySupport;
@@ -22,10 +21,17 @@ namespace RayQueryPathTests {
 
     constexpr RayQueryPath AllPaths[] = {RayQueryPath::Baseline, RayQueryPath::AVX2, RayQueryPath::AVX512};
 
-    bool SameBits(const RayCollision& a, const RayCollision& b) {
-        return a.node == b.node && std::memcmp(&a.rayDistance, &b.rayDistance, sizeof(float)) == 0 &&
-               std::memcmp(&a.collidedAt, &b.collidedAt, sizeof(a.collidedAt)) == 0 &&
-               std::memcmp(&a.normal, &b.normal, sizeof(a.normal)) == 0;
+    const auto SameBits = IdenticalBits;
+
+    // Queries the world once, so that its main tree is built, then adds `extra` random objects:
+    // they go to the delta tree.
+    void AddDeltaObjects(RandomWorld& w, int extra, std::mt19937& rng) {
+        RayCollision unused;
+        w.world.RaycastClosest(Ray(Vector3(0, 0, 0), Vector3(1, 0, 0)), unused, RaycastSettings{});
+        for (int i = 0; i < extra; ++i) {
+            w.world.AddGameObject(Make(RandomRecipe(rng)));
+            w.centres.push_back(w.world.GetObjects().back()->GetTransform().GetPosition());
+        }
     }
 
     // Restores the path chosen at start when a test ends, pass or fail.
@@ -67,14 +73,8 @@ namespace RayQueryPathTests {
         int hits = 0;
         for (unsigned seed : {7001u, 7002u, 7003u}) {
             RandomWorld w(seed, 1500);
-            // Queried once so that the main tree is built, then more objects: they go to the delta tree.
-            RayCollision unused;
-            w.world.RaycastClosest(Ray(Vector3(0, 0, 0), Vector3(1, 0, 0)), unused, RaycastSettings{});
             std::mt19937 rng(seed);
-            for (int i = 0; i < 40; ++i) {
-                w.world.AddGameObject(Make(RandomRecipe(rng)));
-                w.centres.push_back(w.world.GetObjects().back()->GetTransform().GetPosition());
-            }
+            AddDeltaObjects(w, 40, rng);
             for (int i = 0; i < 700; ++i) {
                 const Case c = RandomCase(w, rng);
                 RayCollision baseClosest, baseAny;
@@ -127,12 +127,8 @@ namespace RayQueryPathTests {
         int compared = 0, hits = 0;
         for (unsigned seed : {7101u, 7102u}) {
             RandomWorld w(seed, 1200);
-            RayCollision unused;
-            w.world.RaycastClosest(Ray(Vector3(0, 0, 0), Vector3(1, 0, 0)), unused, RaycastSettings{});
             std::mt19937 rng(seed);
-            for (int i = 0; i < 30; ++i) {
-                w.world.AddGameObject(Make(RandomRecipe(rng)));
-            }
+            AddDeltaObjects(w, 30, rng);
             NCL::CSC8503::Camera camera(-10.0f, 20.0f, Vector3(12.0f, 15.0f, 45.0f));
             const NCL::Maths::Vector2 screen(96.0f, 54.0f);
             const int width = 96, height = 54;  // partial tiles at the bottom edge (54 = 13 * 4 + 2)

@@ -1,6 +1,8 @@
 // No stale answer: objects move, rotate, change volume, are added, removed and cleared between
 // queries, and after every change the accelerated queries still equal RaycastExhaustive exactly.
 // Also: the batch query equals one-at-a-time calls, on 1, 2 and 4 threads.
+#include "WorldBVHTestSupport.h"
+
 #include "AABBVolume.h"
 #include "Sampler.h"
 #include "CapsuleVolume.h"
@@ -21,6 +23,7 @@
 #include <vector>
 
 namespace WorldBVHUpdateTests {
+    using namespace WorldBVHTestSupport;
     using NCL::CSC8503::AABBVolume;
     using NCL::CSC8503::CapsuleVolume;
     using NCL::CSC8503::OBBVolume;
@@ -35,75 +38,6 @@ namespace WorldBVHUpdateTests {
     using NCL::CSC8503::Transform;
     using NCL::Maths::Quaternion;
     using NCL::Maths::Vector3;
-
-    int Scaled(int n) {
-        const char* s = std::getenv("NCL_BVH_TEST_RAYS");
-        const double v = s ? std::atof(s) : 1.0;
-        return std::max(1, static_cast<int>(n * (v > 0.0 ? v : 1.0)));
-    }
-
-    using NCL::Maths::Uniform;
-    using NCL::Maths::UniformInt;
-    Vector3 RandomUnit(std::mt19937& rng) {
-        std::normal_distribution<float> g(0.0f, 1.0f);
-        Vector3 v;
-        do {
-            v = Vector3(g(rng), g(rng), g(rng));
-        } while (v.Length() < 1e-3f);
-        return v.Normalised();
-    }
-    Vector3 RandomPoint(std::mt19937& rng, float e) { return {Uniform(rng, -e, e), Uniform(rng, -e, e), Uniform(rng, -e, e)}; }
-    Quaternion RandomOrientation(std::mt19937& rng) {
-        std::normal_distribution<float> g(0.0f, 1.0f);
-        return Quaternion(g(rng), g(rng), g(rng), g(rng)).Normalised();
-    }
-    std::unique_ptr<NCL::CSC8503::CollisionVolume> RandomVolume(std::mt19937& rng) {
-        const float s = Uniform(rng, 0.3f, 3.0f);
-        switch (UniformInt(rng, 0, 4)) {
-            case 0: return std::make_unique<SphereVolume>(s);
-            case 1: return std::make_unique<AABBVolume>(Vector3(s, Uniform(rng, 0.3f, 3.0f), Uniform(rng, 0.3f, 3.0f)));
-            case 2: return std::make_unique<OBBVolume>(Vector3(s, Uniform(rng, 0.3f, 3.0f), Uniform(rng, 0.3f, 3.0f)));
-            case 3: return std::make_unique<CapsuleVolume>(s + Uniform(rng, 0.0f, 2.0f), s);
-            default: return nullptr;
-        }
-    }
-    GameObject* AddRandom(GameWorld& world, std::mt19937& rng, float extent) {
-        auto o = std::make_unique<GameObject>();
-        o->SetBoundingVolume(RandomVolume(rng));
-        o->GetTransform().SetPosition(RandomPoint(rng, extent)).SetOrientation(RandomOrientation(rng));
-        return world.AddGameObject(std::move(o));
-    }
-
-    bool Identical(const RayCollision& a, const RayCollision& b) {
-        return a.node == b.node && std::memcmp(&a.rayDistance, &b.rayDistance, sizeof(float)) == 0 &&
-               std::memcmp(&a.collidedAt, &b.collidedAt, sizeof(Vector3)) == 0 &&
-               std::memcmp(&a.normal, &b.normal, sizeof(Vector3)) == 0;
-    }
-
-    // Closest, any and all for `count` random rays against the reference; returns the mismatches.
-    int Mismatches(const GameWorld& world, std::mt19937& rng, float extent, int count) {
-        int bad = 0;
-        for (int i = 0; i < count; ++i) {
-            const Ray r(RandomPoint(rng, extent * 1.2f), RandomUnit(rng));
-            RaycastSettings s;
-            s.hitFromInside = i % 3 == 0;
-            s.layerMask = AllLayers;
-            std::vector<RayCollision> ref, refAll;
-            world.RaycastExhaustive(r, s, RaycastMode::Closest, ref);
-            world.RaycastExhaustive(r, s, RaycastMode::All, refAll);
-            RayCollision c, a;
-            std::vector<RayCollision> all;
-            const bool hit = world.RaycastClosest(r, c, s);
-            const bool any = world.RaycastAny(r, a, s);
-            world.RaycastAll(r, all, s);
-            bool ok = hit == !ref.empty() && (!hit || Identical(c, ref[0])) && any == hit && all.size() == refAll.size();
-            for (size_t k = 0; ok && k < all.size(); ++k) {
-                ok = Identical(all[k], refAll[k]);
-            }
-            bad += ok ? 0 : 1;
-        }
-        return bad;
-    }
 
     std::vector<GameObject*> Objects(const GameWorld& world) {
         std::vector<GameObject*> out;

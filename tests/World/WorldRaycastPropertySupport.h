@@ -23,6 +23,7 @@
 #include <set>
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -283,6 +284,13 @@ namespace WorldRaycastPropertySupport {
             }
         }
         return nullptr;
+    }
+
+    // Same node, and the same distance, point and normal bit for bit.
+    inline bool IdenticalBits(const RayCollision& a, const RayCollision& b) {
+        return a.node == b.node && std::memcmp(&a.rayDistance, &b.rayDistance, sizeof(float)) == 0 &&
+               std::memcmp(&a.collidedAt, &b.collidedAt, sizeof(a.collidedAt)) == 0 &&
+               std::memcmp(&a.normal, &b.normal, sizeof(a.normal)) == 0;
     }
 
     // Same node, exactly the same distance, and the same point and normal (1e-5 of the point's
