@@ -414,6 +414,7 @@ namespace NCL::Rendering {
         if (fd.fd < 0) {
             return Status::Error(shown + ": cannot create temporary file: " + Reason(EEXIST));
         }
+        out.folder = this;
         out.parentFd = parent.Release();
         out.fd = fd.Release();
         out.temporary = std::move(temporary);

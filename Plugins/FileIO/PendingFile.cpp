@@ -1,5 +1,7 @@
 #include "PendingFile.h"
 
+#include "OutputFolder.h"
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -66,8 +68,15 @@ namespace NCL::Rendering {
         if (fd < 0 || parentFd < 0) {
             return Status::Error(shown + ": not open");
         }
+        // A folder removed or moved during the run makes a step fail (the rename with ENOENT);
+        // that is then what the error says.
         auto fail = [&](const std::string& what) {
-            const Status failed = Status::Error(shown + ": " + what);
+            Status failed = Status::Error(shown + ": " + what);
+            if (folder) {
+                if (Status there = folder->CheckStillThere(); !there) {
+                    failed = Status::Error(shown + ": not written: " + there.Message());
+                }
+            }
             Discard();
             return failed;
         };

@@ -27,6 +27,8 @@ namespace NCL::Rendering {
         // Writes all of `size` bytes; on failure removes the temporary ("<shown>: write failed: ...").
         Status Write(const void* data, std::size_t size);
         // fsyncs, closes and renames the temporary over the name (a folder at the name is refused).
+        // When a step fails because the output folder went away, the error says so, as
+        // OutputFolder::CheckStillThere words it.
         Status Commit();
         // Renames now and hands the open descriptor to the caller (a log appended to as it runs).
         Status CommitKeepingOpen(int& streamFd);
@@ -37,6 +39,7 @@ namespace NCL::Rendering {
         friend class OutputFolder;
         Status Publish(int* streamFd);
 
+        const OutputFolder* folder = nullptr;  // the folder that began it (it outlives the file, and is never copied or moved)
         int parentFd = -1;      // the folder holding the name
         int fd = -1;
         std::string temporary;  // TemporaryName in that folder

@@ -22,6 +22,7 @@
 using NCL::Rendering::CheckNameLimits;
 using NCL::Rendering::IsTemporaryName;
 using NCL::Rendering::OutputFolder;
+using NCL::Rendering::PendingFile;
 using NCL::Rendering::Status;
 using NCL::Rendering::TemporaryName;
 namespace fs = std::filesystem;
@@ -232,6 +233,23 @@ TEST(OutputFolder, MovedOrRemoved_IsNoticed_NothingRecreated) {
     fs::remove_all(dir.path / "gone");
     s = folder->CheckStillThere();
     EXPECT_NE(s.Message().find("the output folder was removed during the run"), std::string::npos) << s.Message();
+}
+
+// Removed after the file was begun and before its rename: the commit's failure says why
+// (Robustness.OutRemovedMidRun once caught a run there, as "rename failed: No such file").
+TEST(OutputFolder, RemovedBeforeTheCommit_IsNoticed) {
+    ScratchDirectory::Scratch dir;
+    auto folder = Opened(dir.path / "out");
+    ASSERT_TRUE(folder);
+    PendingFile file;
+    ASSERT_TRUE(folder->BeginFile("a.png", file).IsOk());
+    ASSERT_TRUE(file.Write("x", 1).IsOk());
+    fs::remove_all(dir.path / "out");
+    const Status s = file.Commit();
+    ASSERT_FALSE(s.IsOk());
+    EXPECT_NE(s.Message().find("a.png: not written: "), std::string::npos) << s.Message();
+    EXPECT_NE(s.Message().find("the output folder was removed during the run"), std::string::npos) << s.Message();
+    EXPECT_FALSE(fs::exists(dir.path / "out"));
 }
 
 TEST(OutputFolder, FileSizeLimit_IsNamed_NoTemporaryLeft) {
