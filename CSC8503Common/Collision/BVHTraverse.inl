@@ -33,6 +33,18 @@ inline void BVH8PrefetchChild(const BVH8& bvh, int32_t ref) {
 #endif
 }
 
+// Inserts e into list[0..count) kept in descending t (the nearest last, popped first); every
+// traversal here orders a node's passed children so.
+template <class Entry>
+inline void InsertDescending(Entry* list, int& count, const Entry& e) {
+    int j = count++;
+    while (j > 0 && list[j - 1].t < e.t) {
+        list[j] = list[j - 1];
+        --j;
+    }
+    list[j] = e;
+}
+
 // BVH8::Traverse's contract (BVH.h); counters may be null unless Count.
 template <class Lanes, bool Count, class Fn, class Pre>
 bool TraverseBVH8(const BVH8& bvh, const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre,
@@ -73,13 +85,7 @@ bool TraverseBVH8(const BVH8& bvh, const BVHRay& ray, float& tmax, Fn&& fn, Pre&
                         const uint32_t code = ~static_cast<uint32_t>(child);
                         pre((code >> 3) * 4, code & 7u);
                     }
-                    const Entry e{child, tn[i]};
-                    int j = count++;
-                    while (j > 0 && hit[j - 1].t < e.t) {  // descending
-                        hit[j] = hit[j - 1];
-                        --j;
-                    }
-                    hit[j] = e;
+                    (InsertDescending)(hit, count, Entry{child, tn[i]});
                 };
                 if constexpr (Lanes::VisitSetBits) {
                     for (uint32_t bits = mask; bits != 0; bits &= bits - 1) {

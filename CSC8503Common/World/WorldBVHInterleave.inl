@@ -33,12 +33,7 @@ void ClosestInterleaved(const WorldBVHDetail::QueryData& d, const Ray* rays, int
     Walk walks[MaxRays];
     const RayQueryFilter filter(settings);
     auto visit = [&](int r, const WorldBVHDetail::SlotShape& s) {
-        RayCollision c;
-        c.rayDistance = tmax[r];
-        if (filter.Passes(s.filterBits, s.object) && TestSlot(rays[r], s, c, settings.hitFromInside)) {
-            collectors[r]->AddHit(c, s.worldID);
-            tmax[r] = collectors[r]->EarlyOutDistance();
-        }
+        Offer(filter, rays[r], s, settings.hitFromInside, *collectors[r], tmax[r]);
     };
     // The next tree of a walk whose stack ran out (or that starts): delta, then main, then done.
     auto nextTree = [&](Walk& w) {
@@ -61,11 +56,7 @@ void ClosestInterleaved(const WorldBVHDetail::QueryData& d, const Ray* rays, int
         collectors[r].emplace(settings.maxDistance);
         tmax[r] = collectors[r]->EarlyOutDistance();
         for (GameObject* o : d.always) {
-            WorldBVHDetail::SlotShape s;
-            s.shape.kind = PlainShape::Live;
-            s.object = o;
-            WorldBVHDetail::CopyFilters(*o, s);
-            visit(r, s);
+            visit(r, AlwaysSlot(*o));
         }
         walks[r].tree = nullptr;
         nextTree(walks[r]);
@@ -89,13 +80,7 @@ void ClosestInterleaved(const WorldBVHDetail::QueryData& d, const Ray* rays, int
                     int n = 0;
                     for (; mask != 0; mask &= mask - 1) {
                         const uint32_t i = static_cast<uint32_t>(__builtin_ctz(mask));
-                        const Walk::Entry e{node.child[i], tn[i]};
-                        int j = n++;
-                        while (j > 0 && found[j - 1].t < e.t) {
-                            found[j] = found[j - 1];
-                            --j;
-                        }
-                        found[j] = e;
+                        (InsertDescending)(found, n, Walk::Entry{node.child[i], tn[i]});
                     }
                     for (int i = 0; i < n - 1; ++i) {
                         w.stack[w.sp++] = found[i];

@@ -101,13 +101,7 @@ void TraversePacket(const BVH8& bvh, const BVHRay* rays, const Lanes* lanes, int
                 for (; mask != 0; mask &= mask - 1) {
                     const uint32_t i = static_cast<uint32_t>(__builtin_ctz(mask));
                     (BVH8PrefetchChild)(bvh, node.child[i]);
-                    const Entry e{node.child[i], tn[i]};
-                    int j = n++;
-                    while (j > 0 && hit[j - 1].t < e.t) {
-                        hit[j] = hit[j - 1];
-                        --j;
-                    }
-                    hit[j] = e;
+                    (InsertDescending)(hit, n, Entry{node.child[i], tn[i]});
                 }
                 for (int i = 0; i < n - 1; ++i) {
                     stack[sp++] = hit[i];
@@ -187,20 +181,11 @@ void ClosestPacket(const WorldBVHDetail::QueryData& d, const Ray* rays, int coun
         collectors[i].emplace(settings.maxDistance);
         tmax[i] = collectors[i]->EarlyOutDistance();
     }
-    // As Collect's visit, for ray r.
     auto visit = [&](int r, const WorldBVHDetail::SlotShape& s, float& t) {
-        RayCollision c;
-        c.rayDistance = t;
-        if (filter.Passes(s.filterBits, s.object) && TestSlot(rays[r], s, c, settings.hitFromInside)) {
-            collectors[r]->AddHit(c, s.worldID);
-            t = collectors[r]->EarlyOutDistance();
-        }
+        Offer(filter, rays[r], s, settings.hitFromInside, *collectors[r], t);
     };
     for (GameObject* o : d.always) {
-        WorldBVHDetail::SlotShape s;
-        s.shape.kind = PlainShape::Live;
-        s.object = o;
-        WorldBVHDetail::CopyFilters(*o, s);
+        const WorldBVHDetail::SlotShape s = AlwaysSlot(*o);
         for (int r = 0; r < count; ++r) {
             visit(r, s, tmax[r]);
         }

@@ -17,15 +17,36 @@ inline bool TestSlot(const Ray& r, const WorldBVHDetail::SlotShape& s, RayCollis
     return true;
 }
 
+// An object of the `always` list as a slot: tested live, by its own volume.
+inline WorldBVHDetail::SlotShape AlwaysSlot(GameObject& o) {
+    WorldBVHDetail::SlotShape s;
+    s.shape.kind = PlainShape::Live;
+    s.object = &o;
+    WorldBVHDetail::CopyFilters(o, s);
+    return s;
+}
+
+// Offers slot s to the collector for ray r, as the exhaustive loop tests an object: the filters,
+// then the shape test seeded with t, the distance still wanted; on a hit the collector takes it
+// and t becomes its new reach. True on a hit.
+template <class Collector>
+bool Offer(const RayQueryFilter& filter, const Ray& r, const WorldBVHDetail::SlotShape& s, bool hitFromInside,
+           Collector& collector, float& t) {
+    RayCollision c;
+    c.rayDistance = t;
+    if (!filter.Passes(s.filterBits, s.object) || !TestSlot(r, s, c, hitFromInside)) {
+        return false;
+    }
+    collector.AddHit(c, s.worldID);
+    t = collector.EarlyOutDistance();
+    return true;
+}
+
 // Walks every slot the ray may hit, calling visit(slot, tmax) (returns true to stop).
 template <class VisitFn>
 bool Visit(const WorldBVHDetail::QueryData& d, const Ray& r, float& tmax, VisitFn&& visit) {
     for (GameObject* o : d.always) {
-        WorldBVHDetail::SlotShape s;
-        s.shape.kind = PlainShape::Live;
-        s.object = o;
-        WorldBVHDetail::CopyFilters(*o, s);
-        if (visit(s, tmax)) {
+        if (visit(AlwaysSlot(*o), tmax)) {
             return true;
         }
     }
@@ -59,14 +80,7 @@ void Collect(const WorldBVHDetail::QueryData& d, const Ray& r, const RaycastSett
     const RayQueryFilter filter(settings);
     float tmax = collector.EarlyOutDistance();
     Visit(d, r, tmax, [&](const WorldBVHDetail::SlotShape& s, float& t) {
-        RayCollision c;
-        c.rayDistance = t;  // seeded with the distance still wanted, as the exhaustive loop
-        if (!filter.Passes(s.filterBits, s.object) || !TestSlot(r, s, c, settings.hitFromInside)) {
-            return false;
-        }
-        collector.AddHit(c, s.worldID);
-        t = collector.EarlyOutDistance();
-        return collector.ShouldEarlyOut();
+        return Offer(filter, r, s, settings.hitFromInside, collector, t) && collector.ShouldEarlyOut();
     });
 }
 
