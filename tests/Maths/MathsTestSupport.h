@@ -2,11 +2,11 @@
 // Shared by the Maths tests: GLM conversions (GLM is the oracle), seeded random inputs, and
 // comparisons whose tolerances say what they allow.
 #include "Matrix3.h"
-#include "Sampler.h"
 #include "Matrix4.h"
 #include "Quaternion.h"
 #include "Vector3.h"
 #include "Vector4.h"
+#include "Support/RandomScene.h"
 
 #include <gtest/gtest.h>
 
@@ -49,29 +49,10 @@ namespace MathsTestSupport {
     }
 
     using NCL::Maths::Uniform;
-    inline Vector3 RandomVector(std::mt19937& rng, float lo, float hi) {
-        return {Uniform(rng, lo, hi), Uniform(rng, lo, hi), Uniform(rng, lo, hi)};
-    }
-    // A direction uniform on the sphere (normalised Gaussian).
-    inline Vector3 RandomUnitVector(std::mt19937& rng) {
-        std::normal_distribution<float> n(0.0f, 1.0f);
-        for (;;) {
-            const Vector3 v(n(rng), n(rng), n(rng));
-            if (v.Length() > 1e-3f) {
-                return v.Normalised();
-            }
-        }
-    }
-    // A rotation uniform over SO(3) (normalised 4D Gaussian).
-    inline Quaternion RandomUnitQuaternion(std::mt19937& rng) {
-        std::normal_distribution<float> n(0.0f, 1.0f);
-        for (;;) {
-            const Quaternion q(n(rng), n(rng), n(rng), n(rng));
-            if (q.Length() > 1e-3f) {
-                return q.Normalised();
-            }
-        }
-    }
+    using RandomScene::RandomVector;
+    using RandomScene::RandomOrientation;
+    using RandomScene::RandomUnitVector;
+
     // A dense matrix with entries in [-1, 1] plus 4 on the diagonal: diagonally dominant, so its
     // condition number is small (below ~5) and float inverses keep about six digits.
     inline Matrix4 RandomWellConditionedMatrix4(std::mt19937& rng) {
