@@ -6,7 +6,7 @@ Tiers, each a folder:
     Collision  CSC8503Common/Collision/   Maths
     Input      CSC8503Common/Input/       Maths
     Debug      CSC8503Common/Debug/       Maths
-    World      CSC8503Common/World/       Maths, Collision, Input, Debug
+    World      CSC8503Common/World/       Maths, Collision
     Plugins    Plugins/                   Maths, Collision, World, Input, Debug
     CSC8503    CSC8503/ (the app)         everything
 A tier may always include itself. A source file directly in CSC8503Common/, or in a folder of
@@ -15,6 +15,16 @@ it that is no tier, is an error. tests/ and tools/ are not checked.
 Modules: a module is the folder a file is in (CSC8503/Game, Plugins/OpenGLRendering/Scene, ...).
 The module graph (an edge per module that includes from another) must have no cycle, even
 inside one tier, and must keep the module rules in MODULE_RULES below.
+
+Units: a unit is the files of one folder that share a name up to the extension (OutputFolder.h
+and OutputFolder.cpp; Vector3.h and Vector3.inl). The unit graph (an edge per unit with a file
+that includes a file of another) must have no cycle either, inside a module as across modules,
+except within a group of ALLOWED_UNIT_CYCLES below.
+
+Randomness: no source file under CSC8503Common/, Plugins/, CSC8503/, tests/ or tools/ (outside
+tests/layering/fixtures/, whose trees break rules on purpose) may name a std::*_distribution
+outside a comment: the standard fixes std::mt19937's numbers but not any distribution's, so they
+differ between standard libraries; CSC8503Common/Maths/Sampler.h draws the same everywhere.
 
 Includes: only quoted includes count. "X" is looked up first relative to the including file,
 then as a path suffix ("Maths/Vector3.h" or "Vector3.h") of the project's source files under
@@ -35,6 +45,8 @@ import sys
 from collections import defaultdict, deque
 
 ROOTS = ("CSC8503Common", "Plugins", "CSC8503")
+RANDOM_ROOTS = ROOTS + ("tests", "tools")       # where the distribution rule looks
+RANDOM_EXEMPT = ("tests/layering/fixtures/",)   # trees that break the rules on purpose
 SOURCE_EXTENSIONS = (".h", ".hpp", ".cpp", ".c", ".inl")
 ENGINE_TIERS = ("Maths", "Collision", "World", "Input", "Debug")  # folders of CSC8503Common
 EVERYTHING = ("Maths", "Collision", "World", "Input", "Debug", "Plugins")
@@ -42,7 +54,7 @@ EVERYTHING = ("Maths", "Collision", "World", "Input", "Debug", "Plugins")
 TIERS = {
     "CSC8503": ("CSC8503/", EVERYTHING),
     "Plugins": ("Plugins/", ("Maths", "Collision", "World", "Input", "Debug")),
-    "World": ("CSC8503Common/World/", ("Maths", "Collision", "Input", "Debug")),
+    "World": ("CSC8503Common/World/", ("Maths", "Collision")),
     "Collision": ("CSC8503Common/Collision/", ("Maths",)),
     "Input": ("CSC8503Common/Input/", ("Maths",)),
     "Debug": ("CSC8503Common/Debug/", ("Maths",)),
@@ -58,6 +70,12 @@ MODULE_RULES = (
     ("Plugins/OpenGLRendering", "Plugins/OpenGLRendering/Scene",
      "Scene builds on OpenGLRendering"),
 )
+# Unit cycles allowed: (units, why): a cycle whose units are all in one group is not reported.
+ALLOWED_UNIT_CYCLES = (
+    ({"CSC8503Common/Maths/Matrix3", "CSC8503Common/Maths/Matrix4", "CSC8503Common/Maths/Quaternion"},
+     "each converts from the others, with the tutorial's constructors; the headers only "
+     "forward-declare, the sources include"),
+)
 MARK_BEGIN, MARK_END = "<!-- layering:begin -->", "<!-- layering:end -->"
 
 # Comments become blanks (newlines kept, so line numbers hold); string literals are skipped
@@ -66,6 +84,7 @@ TOKEN = re.compile(r'''(?P<comment>//[^\n]*|/\*.*?(?:\*/|\Z))
     | (?P<raw>\b(?:u8|u|U|L)?R"(?P<delim>[^()\\\s"]{0,16})\(.*?\)(?P=delim)")
     | "(?:\\.|[^"\\\n])*"? | '(?:\\.|[^'\\\n])*'?''', re.S | re.X)
 INCLUDE = re.compile(r'^[ \t]*#[ \t]*include[ \t]*"([^"\n]+)"', re.M)
+DISTRIBUTION = re.compile(r"\bstd\s*::\s*(\w+_distribution)\b")
 
 
 class TreeError(Exception):
@@ -102,12 +121,15 @@ def within(module, name):
 
 
 def read_tree(root):
+    """{path relative to root: text} of the source files under RANDOM_ROOTS, less RANDOM_EXEMPT."""
     if not os.path.isdir(root):
         raise TreeError(f"{root}: not a directory")
     files = {}
-    for top in (t for t in ROOTS if os.path.isdir(os.path.join(root, t))):
+    for top in (t for t in RANDOM_ROOTS if os.path.isdir(os.path.join(root, t))):
         for folder, dirs, names in os.walk(os.path.join(root, top), onerror=unreadable):
-            dirs[:] = sorted(d for d in dirs if not d.startswith("."))
+            here = os.path.relpath(folder, root).replace(os.sep, "/") + "/"
+            dirs[:] = sorted(d for d in dirs if not d.startswith(".")
+                             and not (here + d + "/").startswith(RANDOM_EXEMPT))
             for name in sorted(n for n in names if n.endswith(SOURCE_EXTENSIONS)):
                 path = os.path.join(folder, name)
                 try:
@@ -115,7 +137,7 @@ def read_tree(root):
                         files[os.path.relpath(path, root).replace(os.sep, "/")] = f.read()
                 except OSError as e:
                     raise TreeError(f"{path}: {e.strerror}") from e
-    if not files:
+    if not any(f.split("/", 1)[0] in ROOTS for f in files):
         raise TreeError(f"{root}: no source files under {', '.join(ROOTS)}")
     return files
 
@@ -135,13 +157,20 @@ def resolve(path, include, files, by_name):
     return [f for f in by_name.get(parts[-1], ()) if f.split("/")[-len(parts):] == parts]
 
 
+def unit_of(path):
+    """The unit a file belongs to: its path without the extension."""
+    return posixpath.splitext(path)[0]
+
+
 def analyse(files):
-    """Returns (modules {module: [files, lines]}, edges {a: {b: [file:line]}}, errors)."""
+    """Returns (modules {module: [files, lines]}, edges {a: {b: [file:line]}}, unit_edges
+    {unit: {unit: [file:line]}}, errors)."""
     by_name = defaultdict(list)
     for f in files:
         by_name[f.rsplit("/", 1)[-1]].append(f)
     modules = defaultdict(lambda: [0, 0])
     edges = defaultdict(lambda: defaultdict(list))
+    unit_edges = defaultdict(lambda: defaultdict(list))
     errors = []
     for path in sorted(files):
         text, module, tier = files[path], posixpath.dirname(path), tier_of(path)
@@ -159,6 +188,8 @@ def analyse(files):
                 continue
             if not hits:
                 continue
+            if unit_of(hits[0]) != unit_of(path):
+                unit_edges[unit_of(path)][unit_of(hits[0])].append(where)
             used = posixpath.dirname(hits[0])
             if used != module:
                 edges[module][used].append(where)
@@ -170,11 +201,23 @@ def analyse(files):
                 if within(module, user) and within(used, banned) and not within(module, banned):
                     errors.append(f'{where}: module {show(module)} includes "{include}" from '
                                   f'module {show(used)} ({why})')
-    return modules, edges, errors
+    return modules, edges, unit_edges, errors
+
+
+def random_violations(files):
+    """'path:line: ...' for each std::*_distribution named outside a comment."""
+    found = []
+    for path in sorted(files):
+        stripped = strip_comments(files[path])
+        for m in DISTRIBUTION.finditer(stripped):
+            found.append(f"{path}:{stripped.count(chr(10), 0, m.start()) + 1}: std::{m.group(1)}: "
+                         "its numbers differ between standard libraries; draw through "
+                         "CSC8503Common/Maths/Sampler.h")
+    return found
 
 
 def find_cycles(modules, edges):
-    """The shortest cycle through each module that is on one, each cycle once."""
+    """The shortest cycle through each node (module or unit) that is on one, each cycle once."""
     cycles = set()
     for start in sorted(modules):
         came_from, queue = {start: None}, deque([start])
@@ -294,27 +337,37 @@ def main(argv=None):
                       help=f"fail unless FILE's {MARK_BEGIN} section is the --markdown output")
     args = parser.parse_args(argv)
     try:
-        modules, edges, errors = analyse(read_tree(args.root))
+        tree = read_tree(args.root)
     except TreeError as e:
         print(f"check_layers: {e}", file=sys.stderr)
         return 2
+    modules, edges, unit_edges, errors = analyse(
+        {f: text for f, text in tree.items() if f.split("/", 1)[0] in ROOTS})
     if args.markdown:
         sys.stdout.write(markdown(modules, edges))
         return 0
     if args.check_readme:
         return check_readme(args.check_readme, markdown(modules, edges))
     print("\n".join(graph_lines(modules, edges)))
+    errors += random_violations(tree)
     for error in errors:
         print(error)
+    units = {unit_of(f) for f in tree if f.split("/", 1)[0] in ROOTS}
     cycles = find_cycles(modules, edges)
-    for cycle in cycles:
-        hops = zip(cycle, cycle[1:] + cycle[:1])
-        via = " ".join(sorted(edges[a][b])[0] for a, b in hops)
-        print(f"cycle: {' -> '.join(show(m) for m in cycle + cycle[:1])} (via {via})")
-    if errors or cycles:
-        print(f"layering: FAILED ({len(errors)} violations, {len(cycles)} cycles)")
+    unit_cycles = [c for c in find_cycles(units, unit_edges)
+                   if not any(set(c) <= group for group, _why in ALLOWED_UNIT_CYCLES)]
+    for kind, found, graph, name in (("cycle", cycles, edges, show),
+                                     ("unit cycle", unit_cycles, unit_edges, str)):
+        for cycle in found:
+            hops = zip(cycle, cycle[1:] + cycle[:1])
+            via = " ".join(sorted(graph[a][b])[0] for a, b in hops)
+            print(f"{kind}: {' -> '.join(name(m) for m in cycle + cycle[:1])} (via {via})")
+    if errors or cycles or unit_cycles:
+        print(f"layering: FAILED ({len(errors)} violations, {len(cycles)} cycles, "
+              f"{len(unit_cycles)} unit cycles)")
         return 1
-    print(f"layering: OK ({len(modules)} modules, {sum(map(len, edges.values()))} edges)")
+    print(f"layering: OK ({len(modules)} modules, {sum(map(len, edges.values()))} edges; "
+          f"{len(units)} units, {sum(map(len, unit_edges.values()))} unit edges)")
     return 0
 
 

@@ -1,5 +1,6 @@
 # The layering check, tools/check_layers.py: the repository itself, the README's Layout section,
-# and small fixture trees (fixtures/) each proving that one kind of break is found. Each failure
+# and small fixture trees (fixtures/) each proving that one kind of break is found (tier, module
+# rule, module or unit cycle, std::*_distribution). Each failure
 # test checks the exit code and the message: expect_exit.py checks both, PASS_REGULAR_EXPRESSION
 # repeats the message for CTest, and its "expect_exit: FAIL" line fails the test either way.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -25,7 +26,7 @@ function(layering_expect name code)
         PASS_REGULAR_EXPRESSION "${message}" FAIL_REGULAR_EXPRESSION "expect_exit: FAIL")
 endfunction()
 
-layering_expect(GoodFixturePasses 0 "layering: OK .11 modules, 16 edges."
+layering_expect(GoodFixturePasses 0 "layering: OK .11 modules, 14 edges. 14 units, 19 unit edges."
     ARGS --root ${LAYERING_FIXTURES}/good)
 layering_expect(UpwardIncludeFails 1
     "CSC8503Common/Collision/Ray.h:3: tier Collision includes \"GameWorld.h\" from tier World .arrows point Maths <- Collision <- World <- Plugins <- CSC8503."
@@ -33,8 +34,22 @@ layering_expect(UpwardIncludeFails 1
     ARGS --root ${LAYERING_FIXTURES}/upward)
 layering_expect(CycleFails 1
     "cycle: CSC8503/Game -> CSC8503/Renderer -> CSC8503/Game .via CSC8503/Game/TutorialGame.h:3 CSC8503/Renderer/GameTechRenderer.h:2."
-    "layering: FAILED .0 violations, 1 cycles."
+    "unit cycle: CSC8503/Game/TutorialGame -> CSC8503/Renderer/GameTechRenderer -> CSC8503/Game/TutorialGame"
+    "layering: FAILED .0 violations, 1 cycles, 1 unit cycles."
     ARGS --root ${LAYERING_FIXTURES}/cycle)
+# Inside one module: OutputFolder.h includes PendingFile.h, PendingFile.cpp includes OutputFolder.h.
+# Matrix3 and Matrix4 include each other too, from their sources: an allowed group (not reported);
+# each .cpp includes its own header: one unit, no cycle.
+layering_expect(UnitCycleFails 1
+    "unit cycle: Plugins/FileIO/OutputFolder -> Plugins/FileIO/PendingFile -> Plugins/FileIO/OutputFolder .via Plugins/FileIO/OutputFolder.h:2 Plugins/FileIO/PendingFile.cpp:2."
+    "layering: FAILED .0 violations, 0 cycles, 1 unit cycles."
+    ARGS --root ${LAYERING_FIXTURES}/unitcycle)
+# One use in the engine, one in a test; the names in a // and a /* */ comment are no use.
+layering_expect(DistributionFails 1
+    "CSC8503Common/Maths/Random.h:4: std::uniform_int_distribution: its numbers differ between standard libraries. draw through CSC8503Common/Maths/Sampler.h"
+    "tests/Maths/RandomTests.cpp:4: std::normal_distribution: "
+    "layering: FAILED .2 violations, 0 cycles, 0 unit cycles."
+    ARGS --root ${LAYERING_FIXTURES}/distribution)
 layering_expect(AmbiguousFails 1
     "CSC8503/main.cpp:2: \"Vector3.h\" is ambiguous: matches CSC8503Common/Maths/Vector3.h and Plugins/OpenGLRendering/Vector3.h"
     "layering: FAILED .1 violations, 0 cycles."
