@@ -1,13 +1,9 @@
 #pragma once
-// Scene files (`csc8503-demo --scene FILE.json`): the --dump-scene format read back, so that a
-// dump reloads exactly. The format is Assets/Scenes/scene.schema.json (JSON Schema) and the
-// README's "Scene files"; this loader enforces every rule of the schema and the ones a schema
-// cannot say (duplicate names, unit quaternions, the OBJ files). Errors name the place:
-//   scene.json:3:17: syntax error: ...                          (JSON syntax: line and column)
-//   scene.json: /objects/3/volume/radius: must be > 0, got -1   (a rule: JSON pointer and rule)
-//   scene.json: /objects/0/colur: unknown field 'colur' (did you mean 'colour'?)
-// Objects are converted while the file is parsed (nlohmann's parser callback), so a scene of a
-// million objects never holds its whole JSON tree, and a file past MaxObjects stops there.
+// Scene files (--scene FILE.json, the --dump-scene format): every rule of
+// Assets/Scenes/scene.schema.json and those a schema cannot state (unique names, unit
+// quaternions, the OBJ files). Errors name the place: `scene.json:3:17: ...` for syntax,
+// `scene.json: /objects/3/volume/radius: must be > 0, got -1` for a rule. Objects are converted
+// while parsing, so no whole JSON tree is held and a file past MaxObjects stops there.
 #include "CollisionVolume.h"
 #include "GameWorld.h"
 #include "Quaternion.h"

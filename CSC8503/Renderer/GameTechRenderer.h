@@ -10,22 +10,9 @@
 //   Image pick;  s = r->RenderPickMap(world, pick);
 //   int id = GameTechRenderer::PickIDAt(pick, x, y);           // world ID, -1 background
 //
-// What is drawn. Every active object with a collision volume, as the volume's Drawing() says
-// (CollisionVolume.h: one of the renderer's unit shapes scaled, or a mesh made for the volume's
-// values), at the VOLUME's size and the object's position (and orientation, except for an AABB,
-// which never rotates), so the drawing is what a ray hits: AABB/OBB as a box of the half
-// dimensions, sphere of the radius, capsule built for its half height and radius. The
-// Transform's scale is not used (with TutorialGame's scales it would give the same sizes for
-// boxes and spheres). Objects without a volume are not drawn. Lighting: Blinn-Phong, one
-// directional light plus a sky/ground ambient, shadow mapped (3x3 PCF; the light's box is fitted
-// to the non-floor objects' CollisionVolume::WorldBounds, the box the world's BVH indexes).
-// Colour is the object's colour times the checkerboard texture: fully on objects of the floor
-// layer (in world-space squares), faintly elsewhere. Debug lines are screen-space quads (2.5 px
-// at 720 rows, scaled with the height), depth tested; Debug::Print text in the tutorial's 0-100
-// coordinates, with its colour and a dark outline; the cursor arrow on top of everything.
-//
-// Output is deterministic for a given driver: the same world gives byte-identical pixels.
-// The context passed to Create must stay current while the renderer is used and destroyed.
+// Each active object is drawn as its volume's Drawing() at the volume's size (what a ray hits;
+// the Transform's scale is unused). The same world gives the same pixels on one driver. The
+// context passed to Create must stay current while the renderer is used and destroyed.
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -53,15 +40,13 @@ namespace NCL::CSC8503 {
         int height = 720;
         int samples = 4;             // MSAA for the picture (the pick map is never multisampled)
         int shadowMapSize = 2048;
-        // Holds Shaders/ and Textures/ (never the current directory unless asked). NCL_ASSET_DIR is
-        // defined by the build (ncl_assets in CSC8503/CMakeLists.txt).
+        // Holds Shaders/ and Textures/; NCL_ASSET_DIR is the build's (CSC8503/CMakeLists.txt).
         std::filesystem::path assetDir = NCL_ASSET_DIR;
         Maths::Vector4 skyColour{0.53f, 0.72f, 0.90f, 1.0f};
         // The direction light travels (towards the scene); normalised on use.
         Maths::Vector3 lightDirection{0.45f, -1.0f, -0.3f};
         Maths::Vector3 lightColour{0.85f, 0.82f, 0.75f};
-        // Objects on this layer get the full checkerboard and do not set the shadow map's extent;
-        // none when empty. The game says which layer is its floor (TutorialGame: GameLayer::Floor).
+        // Objects on this layer get the full checkerboard and do not set the shadow map's extent.
         std::optional<int> floorLayer;
         float objectTextureStrength = 0.12f;  // how much checkerboard shows on other objects
         float floorSquareSize = 4.0f;         // world units per checkerboard square on the floor
@@ -81,21 +66,18 @@ namespace NCL::CSC8503 {
                                         std::unique_ptr<GameTechRenderer>& out);
         ~GameTechRenderer() override;
 
-        // Resize (OGLRenderer) also recreates the pick map's framebuffer; Width() and Height()
-        // are the frame's.
+        // Resize (OGLRenderer) also recreates the pick map's framebuffer.
 
         // Draws `world` through its main camera, then Debug lines, text and the cursor as asked.
         // Fails with the GL error when the driver reports one.
         Rendering::Status Render(const GameWorld& world, const RenderFrameOptions& frame = {});
         // ReadPixels (OGLRenderer) gives the last Render's picture, resolved, row 0 at the top.
 
-        // The floor of what a frame costs: clears the frame to the sky colour and draws nothing
-        // (the next Render draws its picture afresh).
+        // Clears the frame to the sky colour and draws nothing (a frame's floor cost).
         Rendering::Status RenderEmptyFrame();
 
-        // The same view with every object in a flat colour encoding worldID + 1 (EncodePickID),
-        // 0 for the background: no lighting, MSAA, debug, text or cursor. Leaves the picture of
-        // the last Render untouched.
+        // The same view, each object in a flat colour encoding worldID + 1 (0: background), no
+        // lighting, MSAA or overlays; the last Render's picture is left untouched.
         Rendering::Status RenderPickMap(const GameWorld& world, Rendering::Image& out);
         // worldID + 1 as 24 bits: red the low byte, blue the high byte.
         static std::array<std::uint8_t, 3> EncodePickID(int worldID);
@@ -107,21 +89,11 @@ namespace NCL::CSC8503 {
         // The light's view-projection of the last Render (for tests and tools).
         const Maths::Matrix4& LightViewProjection() const { return lightViewProj; }
 
-        // Passes are skipped when their inputs equal those of what they last drew (RenderInputs.h:
-        // bit for bit, so a skipped pass leaves the same pixels a redraw would give):
-        //  - the shadow map: the light's view-projection and, per drawn object in order, its mesh
-        //    and model matrix;
-        //  - the world's picture: those, the camera's view-projection and position, and each
-        //    object's colour and floor flag. While they hold, the frame keeps the picture (or
-        //    takes it back from a copy made before debug lines, text and cursor were drawn on it:
-        //    a second frame's memory, colour and depth at the frame's samples, made on first need);
-        //  - the debug lines, text and cursor: their vertices, drawn again only when they or the
-        //    picture under them changed.
-        // Counters of the passes drawn since Create (for tests and the benchmark).
+        // Passes drawn since Create. A pass (shadow map, world, overlays) is skipped when its
+        // inputs equal, bit for bit, those it last drew (RenderInputs.h).
         int ShadowPassesDrawn() const { return shadowPasses; }
         int ScenePassesDrawn() const { return scenePasses; }
-        // Forget what was drawn, so that the next Render redraws the shadow map, or the shadow
-        // map and the world's picture (the benchmark's "something moved" frames).
+        // The next Render redraws the shadow map / the shadow map and the world's picture.
         void ForgetShadowMap() { shadowDrawn.Clear(); }
         void ForgetFrame() {
             ForgetShadowMap();

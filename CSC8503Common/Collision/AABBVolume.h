@@ -2,9 +2,7 @@
 #include "CollisionVolume.h"
 
 namespace NCL::CSC8503 {
-    // An axis-aligned box centred on the pose's position; the orientation is ignored (the box
-    // never rotates). Half dimensions are the distances from the centre to each face and must be
-    // >= 0.
+    // An axis-aligned box at the pose's position (orientation ignored); half dimensions >= 0.
     class AABBVolume : public CollisionVolume {
     public:
         explicit AABBVolume(const Maths::Vector3& halfDims) : CollisionVolume(VolumeType::AABB), halfSizes(halfDims) {}

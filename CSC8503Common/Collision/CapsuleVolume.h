@@ -2,11 +2,8 @@
 #include "CollisionVolume.h"
 
 namespace NCL::CSC8503 {
-    // A capsule centred on the pose's position, its axis along the pose's local +Y: every point
-    // within `radius` of the segment from (0, -h, 0) to (0, +h, 0) in local space, where
-    // h = halfHeight - radius. `halfHeight` is centre to tip and includes the cap, so the capsule
-    // is 2 * halfHeight tall; it must be >= radius >= 0 (a capsule with halfHeight == radius is a
-    // sphere).
+    // Points within `radius` of the local segment (0, +-(halfHeight - radius), 0), axis along the
+    // pose's +Y. `halfHeight` is centre to tip (2 * halfHeight tall), >= radius >= 0.
     class CapsuleVolume : public CollisionVolume {
     public:
         CapsuleVolume(float halfHeight, float radius)

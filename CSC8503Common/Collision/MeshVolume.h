@@ -6,15 +6,11 @@
 #include <string>
 
 namespace NCL::CSC8503 {
-    // A triangle mesh placed at the pose's position and orientation (the transform's scale is
-    // ignored, as for every volume: vertices are in world units). A mesh is a surface: a ray
-    // hits its nearest triangle, and there is no "inside" (hitFromInside has no effect). Whether
-    // triangles seen from behind are hit is the volume's back-face setting. Its world bounds are
-    // the base class's rotated local vertex box.
+    // A triangle mesh at the pose (vertices in world units, no scale). A surface: a ray hits its
+    // nearest triangle, there is no inside (hitFromInside has no effect); back faces per the flag.
     class MeshVolume : public CollisionVolume {
     public:
-        // `source`: the OBJ file the mesh was read from, for the scene dump (empty: unknown, and
-        // the dump names no file).
+        // `source`: the OBJ file the mesh came from, for the scene dump (empty: none named).
         explicit MeshVolume(std::shared_ptr<const TriangleMesh> mesh, bool cullBackFaces = false,
                             std::string source = {})
             : CollisionVolume(VolumeType::Mesh), mesh(std::move(mesh)), cullBackFaces(cullBackFaces),

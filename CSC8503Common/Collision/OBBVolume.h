@@ -2,9 +2,7 @@
 #include "CollisionVolume.h"
 
 namespace NCL::CSC8503 {
-    // A box centred on the pose's position and rotated by its orientation. Half dimensions are
-    // along the box's local axes and must be >= 0. Its world bounds are the base class's rotated
-    // local box.
+    // A box at the pose, turned by its orientation; half dimensions along its axes, >= 0.
     class OBBVolume : public CollisionVolume {
     public:
         explicit OBBVolume(const Maths::Vector3& halfDims) : CollisionVolume(VolumeType::OBB), halfSizes(halfDims) {}

@@ -7,12 +7,9 @@
 #include <cstdint>
 
 namespace NCL::CSC8503 {
-    // A volume's values copied at a pose, as plain numbers (48 bytes): what an acceleration
-    // structure keeps next to its tree so that a leaf test reads one cache line instead of the
-    // object, its transform and its volume (CollisionVolume::MakePlainShape makes one). Tested by
-    // RayPlainShapeIntersection with the same primitives as the volume's own Raycast, so both give
-    // bit-identical results. Kinds are primitives, not volume types: several volume types may map
-    // to one, and a type with no plain form is Live (the caller tests the volume itself).
+    // A volume's values at a pose as plain numbers (CollisionVolume::MakePlainShape), kept beside
+    // an acceleration structure's tree; tested with the volume's own primitives, so bit-identical
+    // to its Raycast. Kinds are primitives; Live: no plain form, test the volume itself.
     struct PlainShape {
         enum Kind : uint32_t { None = 0, Sphere, Box, OrientedBox, Live };
 
@@ -25,8 +22,7 @@ namespace NCL::CSC8503 {
     static_assert(sizeof(PlainShape) == 48, "three quarters of a cache line, so a slot can add 16 bytes");
 
     namespace CollisionDetection {
-        // The primitive test of `shape` (RayPrimitives.h contract). None and Live never hit here.
-        // Inline: it sits in the world BVH's innermost loop.
+        // The primitive test of `s` (RayPrimitives.h contract); None and Live never hit here.
         inline bool RayPlainShapeIntersection(const Ray& r, const PlainShape& s, RayCollision& c,
                                               bool hitFromInside = false) {
             switch (s.kind) {

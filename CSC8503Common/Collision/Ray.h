@@ -8,10 +8,8 @@ namespace NCL::CSC8503 {
     class Ray {
     public:
         Ray() = default;  // invalid: zero direction
-        // `direction` is normalised here (the tutorial assumed callers did; forward vectors read
-        // from a scaled model matrix are not unit length). A zero, NaN or infinite direction, or a
-        // non-finite position, gives a ray with IsValid() false; every query treats such a ray as
-        // hitting nothing.
+        // Normalises `direction`. A zero or non-finite direction, or a non-finite position, gives
+        // IsValid() false: a ray every query treats as hitting nothing.
         Ray(const Maths::Vector3& position, const Maths::Vector3& direction);
 
         const Maths::Vector3& GetPosition() const { return position; }
@@ -28,11 +26,8 @@ namespace NCL::CSC8503 {
         bool valid = false;
     };
 
-    // The result of a ray query, used both ways ("closest hit in/out"):
-    //  - in:  rayDistance is the furthest distance still wanted; a test reports a hit only at a
-    //         distance <= rayDistance (a hit exactly at the limit counts);
-    //  - out: when a test returns true it has written every field below; when it returns false it
-    //         has written nothing.
+    // A ray query's result, both ways: in, rayDistance is the furthest distance still wanted (a
+    // hit at it counts); out, a test returning true has written every field, false nothing.
     struct RayCollision {
         void* node = nullptr;  // what was hit: the GameObject for world queries, else untouched
         Maths::Vector3 collidedAt;    // WORLD space point of the hit

@@ -45,7 +45,7 @@ bool CollisionDetection::RayBoxIntersection(const Ray& r, const Vector3& boxPos,
     }
 
     // The entry point lies on face bestAxis by construction; it must lie within the other two
-    // slabs, exactly (the tutorial allowed 0.0001 outside).
+    // slabs, exactly.
     Vector3 local = rayPos + rayDir * bestT;
     for (int i = 0; i < 3; ++i) {
         if (i != bestAxis && (local[i] < -boxHalfSize[i] || local[i] > boxHalfSize[i])) {

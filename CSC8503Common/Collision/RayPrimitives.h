@@ -1,56 +1,40 @@
 #pragma once
-// Tier 1 of the ray tests (World/CollisionDetection.h lists all three): primitives on plain
-// numbers, knowing nothing of volumes, objects or transforms. Contract of every test here and in
-// RayShapes.h (Jolt's RaySphere.h is the model):
-//  - The ray is in WORLD space and its direction is unit length (Ray guarantees it). An invalid
-//    ray (Ray::IsValid() false) never hits.
-//  - Closest hit in/out: a test returns true only for a hit at distance t with 0 <= t <=
-//    collision.rayDistance, and then sets rayDistance = t (world units along the ray),
-//    collidedAt (world point) and normal (world, unit, outward from the surface). On a miss it
-//    returns false and leaves `collision` untouched. `node` is never written by a ray test.
-//  - Grazing (tangent) rays count as hits. Nothing behind the origin is ever hit.
-//  - Rays that START INSIDE a solid (sphere, boxes, capsule): with hitFromInside false (the
-//    default, as Unity and Box2D) the solid is not hit at all; with it true the hit is at
-//    distance 0, at the ray origin, with normal = -direction (as Jolt and PhysX report it). A ray
-//    starting exactly on the surface is not inside: it hits at 0 if it moves inward, else misses.
+// Ray tests on plain numbers (tier 1 of three). Contract of every test here and in RayShapes.h:
+//  - World-space ray with a unit direction; an invalid ray never hits.
+//  - Closest hit in/out: true only for a hit at 0 <= t <= collision.rayDistance, then rayDistance,
+//    collidedAt and normal (world, unit, outward) are set; a miss writes nothing; `node` never.
+//  - Grazing rays hit; nothing behind the origin does.
+//  - A ray starting inside a solid misses it, unless hitFromInside: then t = 0 at the origin with
+//    normal -direction. Starting on the surface is not inside (hits at 0 only moving inward).
 #include "Plane.h"
 #include "Quaternion.h"
 #include "Ray.h"
 #include "Vector3.h"
 
 namespace NCL::CSC8503::CollisionDetection {
-    // The tutorial's "reduced" box test: for each axis only the face the ray approaches can be
-    // its entry, and the entry is the furthest of those three planes. `boxPos` is the box centre
-    // and `boxHalfSize` its HALF dimensions (>= 0; the tutorial called it boxSize), axis-aligned
-    // in the ray's frame. Fixes against the tutorial: no epsilon (points outside the box are never
-    // accepted); an axis with direction exactly 0 misses at once unless the origin lies within
-    // that slab; a ray starting inside follows the inside rule above.
+    // Axis-aligned box at `boxPos` with HALF dimensions `boxHalfSize` (>= 0), by the tutorial's
+    // reduced test (the entry is the furthest of the three approached faces). Exact bounds; a zero
+    // direction component misses unless the origin lies within that slab.
     bool RayBoxIntersection(const Ray& r, const Maths::Vector3& boxPos, const Maths::Vector3& boxHalfSize,
                             RayCollision& collision, bool hitFromInside = false);
 
-    // A plane is a two-sided surface, not a solid: hit where the ray crosses it, at
-    // t = -(Dot(origin, n) + d) / Dot(direction, n), when 0 <= t <= rayDistance. A ray parallel
-    // to the plane (Dot(direction, n) == 0) misses, even one lying in it. The normal returned
-    // faces the ray's origin (n or -n). Fixes the tutorial, which never set rayDistance and
-    // accepted planes behind the ray.
+    // Two-sided plane, not a solid: t = -(Dot(origin, n) + d) / Dot(direction, n). A parallel ray
+    // misses, even one lying in the plane. The normal faces the ray's origin (n or -n).
     bool RayPlaneIntersection(const Ray& r, const Maths::Plane& p, RayCollision& collision);
 
-    // The tutorial's method: hit the triangle's plane, then keep the point only if it is inside
-    // the three edge planes (boundary included). Two-sided unless `cullBackFaces`, when a ray
-    // arriving from behind (the side opposite the counter-clockwise a, b, c normal) misses.
-    // Degenerate triangles never hit. The normal returned faces the ray.
+    // The triangle's plane, then inside the three edge planes (boundary included). Two-sided
+    // unless `cullBackFaces` (a ray from behind the counter-clockwise a, b, c normal misses).
+    // Degenerate triangles never hit. The normal faces the ray.
     bool RayTriangleIntersection(const Ray& r, const Maths::Vector3& a, const Maths::Vector3& b,
                                  const Maths::Vector3& c, RayCollision& collision, bool cullBackFaces = false);
 
-    // Sphere of `radius` (>= 0) centred at `spherePos` (world). Ray Tracing Gems ch. 7: the
-    // discriminant from the closest-approach vector, the near root as c / q.
+    // Sphere of `radius` (>= 0) at `spherePos`. Ray Tracing Gems ch. 7 (discriminant from the
+    // closest-approach vector, near root as c / q).
     bool RaySphereIntersection(const Ray& r, const Maths::Vector3& spherePos, float radius,
                                RayCollision& collision, bool hitFromInside = false);
 
-    // Box of half dimensions `halfDims` (>= 0) centred at `boxPos` (world), rotated by the unit
-    // quaternion `orientation`: the ray is moved into the box's frame (subtract position, rotate
-    // by the conjugate orientation), tested with RayBoxIntersection at the origin, and the point
-    // and normal rotated back.
+    // Box of half dimensions `halfDims` at `boxPos`, turned by the unit `orientation`: the ray
+    // goes into the box's frame (conjugate rotation), RayBoxIntersection, and back.
     bool RayOBBIntersection(const Ray& r, const Maths::Vector3& boxPos, const Maths::Quaternion& orientation,
                             const Maths::Vector3& halfDims, RayCollision& collision, bool hitFromInside = false);
 }

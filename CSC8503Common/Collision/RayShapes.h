@@ -1,9 +1,7 @@
 #pragma once
-// Tier 2 of the ray tests: a volume at a Pose. Each moves the ray into the volume's frame where
-// it needs to, calls a primitive (RayPrimitives.h, whose contract holds here too) and moves the
-// result back to world space. Volume sizes are world units (CollisionVolume.h). Each is defined
-// in its volume's .cpp, beside the volume's other per-type operations; the dispatcher is the
-// volume's own Raycast.
+// Ray tests on a volume at a Pose (tier 2), by RayPrimitives.h's contract: the ray goes into the
+// volume's frame where needed, a primitive runs, the hit comes back to world space. Each is
+// defined in its volume's .cpp.
 #include "Pose.h"
 #include "Ray.h"
 

@@ -1,7 +1,6 @@
 #pragma once
-// Internal to the ray tests (RayPrimitives.cpp and the volumes' .cpp files): the one place that
-// writes a RayCollision, so that the closest-hit in/out contract (RayShapes.h) is kept alike by
-// all, and the pieces several shape tests share.
+// Internal to the ray tests: the one place that writes a RayCollision (the closest-hit in/out
+// contract), and pieces several shape tests share.
 #include "Matrix3.h"
 #include "Pose.h"
 #include "Ray.h"
@@ -33,10 +32,8 @@ namespace NCL::CSC8503::RayHitRecord {
 }
 
 namespace NCL::CSC8503::RayTestSupport {
-    // Entry distance of a unit-direction ray into a sphere it starts outside of (or on).
-    // `f` is origin - centre. Returns false when the ray misses or the sphere is behind it.
-    // Ray Tracing Gems, ch. 7 ("Precision improvements for ray/sphere intersection"): the
-    // discriminant from the closest-approach vector, the near root as c / q.
+    // Entry distance into a sphere the ray starts outside of (or on); `f` = origin - centre; false
+    // on a miss or a sphere behind. Ray Tracing Gems ch. 7 (closest-approach discriminant, c / q).
     inline bool SphereEntry(const Maths::Vector3& f, const Maths::Vector3& d, float radius, float& t) {
         const float c = Maths::Vector3::Dot(f, f) - radius * radius;
         const float b = -Maths::Vector3::Dot(f, d);  // distance along the ray to the closest approach
@@ -59,11 +56,8 @@ namespace NCL::CSC8503::RayTestSupport {
         return n.LengthSquared() > 0.5f ? n : fallback;
     }
 
-    // A ray moved into a body's frame, as the tutorial's RayOBBIntersection does it: origin
-    // relative to the body position, both rotated by the conjugate orientation. Rotation keeps
-    // lengths, so distances along the local ray are world distances.
-    // The matrix back to world space is made only when asked for (ToWorld()), after a hit: most
-    // tests miss, and it is the same matrix either way.
+    // A ray in a body's frame (relative origin, conjugate rotation); distances stay world
+    // distances. ToWorld() makes the matrix back only when a hit needs it.
     struct LocalRay {
         Maths::Quaternion orientation;
         Maths::Vector3 origin;

@@ -9,14 +9,12 @@
 #include <vector>
 
 namespace NCL::CSC8503 {
-    // An indexed triangle list in an object's local space: the shape of a MeshVolume. Immutable
-    // once made, so one mesh can be shared by many objects (MeshVolume holds a shared_ptr).
-    // Triangles are counter-clockwise seen from their front.
+    // An indexed triangle list in local space, counter-clockwise from the front; immutable, so
+    // MeshVolumes share one.
     class TriangleMesh {
     public:
-        // Checks the input (at least one triangle, indices a multiple of 3 and in range, vertices
-        // finite). On failure returns false with `error` saying what is wrong, e.g.
-        // "index 12 of triangle 4 is 900, but there are 864 vertices".
+        // Checks the input (>= 1 triangle, indices in range, finite vertices); false with `error`
+        // on failure ("index 12 of triangle 4 is 900, but there are 864 vertices").
         static bool Create(std::vector<Maths::Vector3> vertices, std::vector<std::uint32_t> indices,
                            TriangleMesh& out, std::string& error);
 
@@ -27,11 +25,8 @@ namespace NCL::CSC8503 {
         const Maths::Vector3& BoundsMin() const { return boundsMin; }
         const Maths::Vector3& BoundsMax() const { return boundsMax; }
 
-        // The closest triangle hit of a ray given in THIS MESH'S local space, by the contract of
-        // CollisionDetection.h (0 <= t <= collision.rayDistance; untouched on a miss; the normal
-        // faces the ray). A mesh is a surface, not a solid: there is no inside. With
-        // cullBackFaces, triangles seen from behind are not hit. Goes through the mesh's own BVH
-        // (built by Create); RaycastLocalExhaustive tests every triangle, as the reference.
+        // Closest triangle hit of a ray in the mesh's LOCAL space (RayPrimitives.h contract; no
+        // inside; normal faces the ray), through the mesh's BVH; Exhaustive tests every triangle.
         bool RaycastLocal(const Ray& localRay, RayCollision& collision, bool cullBackFaces) const;
         bool RaycastLocalExhaustive(const Ray& localRay, RayCollision& collision, bool cullBackFaces) const;
 

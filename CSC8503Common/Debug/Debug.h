@@ -1,7 +1,6 @@
 #pragma once
-// Debug drawing as the tutorial's Debug class offers it, recorded as data: this library holds no
-// GL, so it only keeps lines and text; the renderer reads them each frame and draws them
-// (GameTechRenderer), as Jolt's library exposes a DebugRenderer interface and never draws itself.
+// The tutorial's Debug calls, recorded as data (no GL here): the renderer reads the lines and text
+// each frame and draws them.
 #include "Matrix4.h"
 #include "Vector2.h"
 #include "Vector3.h"
@@ -22,11 +21,10 @@ namespace NCL {
         struct DebugStringEntry {
             std::string text;
             Maths::Vector2 position;  // the tutorial's screen coordinates: 0-100 on each axis, (0, 0) top-left
-            Maths::Vector4 colour;    // kept per string (the tutorial's version lost it)
+            Maths::Vector4 colour;
         };
 
-        // A line in world space, drawn for `time` seconds (0 = this frame only). No cap on count:
-        // storage grows as needed (the tutorial stopped at 5000 vertices without a check).
+        // A line in world space, drawn for `time` seconds (0 = this frame only); no cap on count.
         static void DrawLine(const Maths::Vector3& start, const Maths::Vector3& end,
                              const Maths::Vector4& colour = Maths::Vector4(1, 1, 1, 1), float time = 0.0f);
         // The model matrix's X (red), Y (green) and Z (blue) axes from its origin, `scale` long.
@@ -35,8 +33,7 @@ namespace NCL {
         static void Print(const std::string& text, const Maths::Vector2& position,
                           const Maths::Vector4& colour = Maths::Vector4(1, 1, 1, 1));
 
-        // Ages every line by dt, drops those whose time has run out, and drops all text. Called once
-        // per frame, after the frame is drawn.
+        // Ages every line by dt, drops expired lines and all text; once per frame, after drawing.
         static void UpdateRenderables(float dt);
         static void Clear();
 

@@ -1,10 +1,6 @@
 #pragma once
-// Names for keys and mouse buttons, as the tutorial spells them: the enumerator names of
-// KeyboardKeys ("Q", "F1", "UP", "NUM7", "NUMPAD7", "SHIFT", "SPACE") and MouseButtons
-// ("LEFT", "RIGHT", "MIDDLE", "FOUR", "FIVE"). Lookups ignore ASCII case; the names returned
-// are the canonical upper-case ones. A few common aliases are accepted by the lookups:
-// ENTER = RETURN, ESC = ESCAPE, CTRL = CONTROL, ALT = MENU, BACKSPACE = BACK,
-// PAGEUP = PRIOR, PAGEDOWN = NEXT, CAPSLOCK = CAPITAL.
+// Key and button names: the enumerators' names ("Q", "NUM7", "LEFT"), upper case. Lookups ignore
+// ASCII case and accept ENTER, ESC, CTRL, ALT, BACKSPACE, PAGEUP, PAGEDOWN and CAPSLOCK.
 #include "KeyboardKeys.h"
 #include "Mouse.h"
 

@@ -1,14 +1,7 @@
 #pragma once
-// Keyboard state for one frame, with the tutorial framework's (NCL) semantics:
-//   KeyDown    - the key is down this frame.
-//   KeyHeld    - down this frame AND down the frame before (held for two or more frames).
-//   KeyPressed - down this frame but NOT down the frame before (the first frame of a press).
-// A key that goes down and up between two calls to UpdateFrameState is never seen: state is
-// sampled once per frame, as the window's message pump does in the tutorial.
-//
-// The headless port has no window, so the state is set programmatically (the script runner
-// does this): call UpdateFrameState() once at the start of each frame, then SetKeyState for
-// whatever changed. Plain data; copyable.
+// Keyboard state for one frame, with the tutorial framework's (NCL) semantics, sampled once per
+// frame: a key down and up between two UpdateFrameState calls is never seen. Set by the caller
+// (the script runner): UpdateFrameState() at the start of each frame, then SetKeyState.
 #include "KeyboardKeys.h"
 
 #include <array>
@@ -18,7 +11,8 @@ namespace NCL {
     public:
         Keyboard() = default;
 
-        // Queries. A value that is not a key (MAXVALUE) reads as up.
+        // Down this frame / down this frame and the frame before / down this frame but not the
+        // frame before (the first frame of a press). MAXVALUE reads as up.
         bool KeyDown(KeyboardKeys key) const;
         bool KeyHeld(KeyboardKeys key) const;
         bool KeyPressed(KeyboardKeys key) const;

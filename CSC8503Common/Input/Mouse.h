@@ -1,20 +1,7 @@
 #pragma once
-// Mouse state for one frame, with the tutorial framework's (NCL) semantics:
-//   ButtonDown    - the button is down this frame.
-//   ButtonHeld    - down this frame AND the frame before.
-//   ButtonPressed - down this frame but not the frame before: true on exactly one frame per
-//                   press, however long the button is then held. Use it for "click" actions;
-//                   the tutorial's SelectObject uses ButtonDown and so re-casts every held frame.
-//   GetAbsolutePosition - the pointer in window pixels, origin at the TOP-LEFT corner, +y down;
-//                   kept inside [0, bounds.x] x [0, bounds.y] once bounds are set.
-//   GetRelativePosition - this frame's motion, raw motion times the sensitivity (NCL's default
-//                   0.07), so Camera::UpdateCamera turns by that many degrees; zero on a frame
-//                   with no motion. Warping the pointer (SetAbsolutePosition) is not motion.
-//   GetWheelMovement / WheelMoved - wheel notches this frame (+ away from the user); zero and
-//                   false on a frame with no wheel movement.
-//
-// Set programmatically (the script runner does this): UpdateFrameState() once at the start of
-// each frame, then the setters for whatever happened in that frame. Plain data; copyable.
+// Mouse state for one frame, with the tutorial framework's (NCL) semantics. Set by the caller
+// (the script runner): UpdateFrameState() at the start of each frame, then the setters for what
+// happened in it. Plain data; copyable.
 #include "Vector2.h"
 
 #include <array>
@@ -40,13 +27,18 @@ namespace NCL {
 
         Mouse() = default;
 
-        // Queries. A value that is not a button (MAXVAL) reads as up.
+        // Down this frame / down this frame and the frame before / down this frame but not the
+        // frame before (one frame per press: the one for clicks). MAXVAL reads as up.
         bool ButtonDown(MouseButtons button) const;
         bool ButtonHeld(MouseButtons button) const;
         bool ButtonPressed(MouseButtons button) const;
 
+        // Window pixels, top-left origin, +y down; inside [0, bounds] once bounds are set.
         Vector2 GetAbsolutePosition() const { return absolutePosition; }
+        // This frame's motion times the sensitivity (degrees for Camera::UpdateCamera); zero
+        // without motion. Warping (SetAbsolutePosition) is not motion.
         Vector2 GetRelativePosition() const { return relativePosition; }
+        // Wheel notches this frame (+ away from the user); 0 / false without wheel movement.
         bool WheelMoved() const { return frameWheel != 0; }
         int GetWheelMovement() const { return frameWheel; }
         float GetSensitivity() const { return sensitivity; }

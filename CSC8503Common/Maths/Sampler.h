@@ -1,11 +1,7 @@
 #pragma once
-// Random numbers the project owns. std::mt19937's output is fixed by the C++ standard; the
-// std::uniform_*_distribution algorithms are not (each standard library has its own), so worlds,
-// scripts and goldens built with them would hold on one library only. Every random draw in the
-// project (the world's layout, every test generator) goes through these functions instead. They
-// are the algorithms libstdc++ 12 uses, written out, so that the numbers are the ones the
-// project drew before with std:: distributions on libstdc++, and now the same on every library
-// (tests/Maths/SamplerTests.cpp checks both).
+// Every random draw of the project, on std::mt19937 (whose output the standard fixes) and never
+// a std:: distribution (whose algorithm each library picks): libstdc++ 12's algorithms written
+// out, so the numbers are the same on every standard library.
 #include <cstdint>
 #include <random>
 

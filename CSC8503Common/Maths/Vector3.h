@@ -23,8 +23,7 @@ namespace NCL::Maths {
         }
         void Normalise() { *this = Normalised(); }
 
-        // The largest and smallest components by value (not magnitude; the tutorial's text says
-        // "magnitude", but its box test needs the signed maximum).
+        // The largest and smallest components by signed value, not magnitude.
         constexpr float GetMaxElement() const { return x > y ? (x > z ? x : z) : (y > z ? y : z); }
         constexpr float GetMinElement() const { return x < y ? (x < z ? x : z) : (y < z ? y : z); }
 

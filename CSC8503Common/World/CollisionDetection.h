@@ -1,6 +1,6 @@
 #pragma once
-// The tutorial's CollisionDetection, whole. Ray tests come in three tiers (GUIDE.md), the first
-// two in the Collision library, the third here in the World library:
+// The tutorial's CollisionDetection, whole. Ray tests come in three tiers (docs/ray-api.md), the
+// first two in the Collision library, the third here in the World library:
 //  1. primitives on plain numbers (RayPrimitives.h: RayBoxIntersection, RayPlaneIntersection,
 //     RayTriangleIntersection, RaySphereIntersection and RayOBBIntersection on values);
 //  2. a volume at a Pose (RayShapes.h: RaySphereIntersection, RayAABBIntersection, ...), and the

@@ -8,11 +8,8 @@
 //   video->AddFrame(rgba);  ...                // every frame, in order, at the settings' size
 //   video->Finish(); file.Commit();            // the name appears only now, whole
 //
-// The muxer writes through the PendingFile's descriptor (a custom AVIOContext with write and
-// seek), never by path, so the output folder's rules hold for the video too. RGBA becomes the
-// codec's pixel format through libswscale (BT.601 matrix, limited range, as the stream is
-// tagged). Encoder settings: libx264 preset "veryfast", CRF 12; libvpx-vp9 realtime, cpu-used
-// 8, CRF 30, row-mt; GIF as FFmpeg's encoder does. Frame i has presentation time i / fps.
+// Writes through the PendingFile's descriptor, never by path; RGBA is converted by libswscale
+// (BT.601, limited range); frame i is shown at i / fps.
 #include "Image.h"
 #include "OutputFolder.h"
 #include "Status.h"

@@ -21,9 +21,7 @@ namespace NCL::Rendering {
     // ".mp4 (H.264), .webm (VP9) or .gif", for messages.
     std::string KnownVideoFormats();
 
-    // The largest frame a video may have: 8192 pixels a side and 8192x4320 pixels in all (H.264
-    // level 6.2 allows 139 264 macroblocks, about 35.6 million pixels; the same bound is kept for
-    // every format so that a run's memory stays bounded). Frames per second: 1..240.
+    // The largest frame (H.264 level 6.2, kept for every format) and frame rate a video may have.
     inline constexpr int MaxVideoSide = 8192;
     inline constexpr long long MaxVideoPixels = 8192LL * 4320LL;
     inline constexpr int MaxVideoFps = 240;

@@ -43,9 +43,8 @@ namespace NCL::Rendering {
         GLsizei indexCount = 0;
     };
 
-    // Vertices streamed each frame: a VAO and a VBO that grows to the largest batch seen (no fixed
-    // cap). The layout is given once as (location, component count) float attributes, packed in
-    // that order.
+    // Vertices streamed each frame through a VBO that grows as needed; the layout is given once as
+    // (location, component count) float attributes, packed in that order.
     class OGLVertexStream {
     public:
         struct Attribute {
