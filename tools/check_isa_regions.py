@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""Checks that the world query's instruction-set files compiled only their own code for their
-instruction set (CSC8503Common/World/WorldBVHQueryPaths.h).
+"""Checks that the world query's instruction-set translation units compiled only their own code
+for their instruction set (CSC8503Common/World/Query/QueryPathUnit.inl says how they are made).
 
 Usage: check_isa_regions.py OBJECT...   (every object of the CSC8503World library; the ones
-whose name holds WorldBVHQueryAVX2 or WorldBVHQueryAVX512 are checked, the rest ignored)
+named QueryPathAVX2.cpp.o or QueryPathAVX512.cpp.o, which CMake generates with
+ncl_add_query_path, are checked, the rest ignored)
 
 A function the linker may share with other files (a global or weak symbol: an inline function
 or a template instantiation emitted out of line) must hold no AVX instruction unless it belongs
@@ -19,7 +20,7 @@ import re
 import subprocess
 import sys
 
-PATHS = {"WorldBVHQueryAVX2": ("WorldQueryAVX2::", "%ymm"), "WorldBVHQueryAVX512": ("WorldQueryAVX512::", "%k")}
+PATHS = {"QueryPathAVX2": ("WorldQueryAVX2::", "%ymm"), "QueryPathAVX512": ("WorldQueryAVX512::", "%k")}
 AVX_OPERAND = re.compile(r"%[xyz]mm(1[6-9]|2[0-9]|3[01])\b|%[yz]mm\d+|%k[0-7]\b")
 
 
@@ -86,11 +87,11 @@ def main(argv):
     problems, checked = [], 0
     for obj in argv[1:]:
         for stem, (namespace, register) in PATHS.items():
-            if re.search(stem + r"\.cpp\.o(bj)?$", obj):
+            if re.search(r"(^|[/\\])" + stem + r"\.cpp\.o(bj)?$", obj):
                 checked += 1
                 problems += check(obj, namespace, register)
     if checked == 0:
-        print("check_isa_regions: none of the objects is an instruction-set file (WorldBVHQueryAVX2/AVX512)",
+        print("check_isa_regions: none of the objects is an instruction-set unit (QueryPathAVX2/AVX512)",
               file=sys.stderr)
         return 2
     for p in problems:

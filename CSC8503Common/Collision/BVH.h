@@ -105,9 +105,17 @@ namespace NCL::CSC8503 {
         };
         static_assert(sizeof(Leaf) == 96, "a leaf block is a line and a half");
 
-        // Deepest tree Traverse's fixed stack holds (NodeWidth - 1 entries per level); the build
-        // keeps every tree within it (BVHBuild.h: SAH splits, then medians).
+        // Deepest tree a traversal's fixed stack holds; the build keeps every tree within it
+        // (BVHBuild.h: SAH splits, then medians).
         static constexpr int MaxDepth = 80;
+        // One entry of a traversal's stack: a child still to visit and the distance the ray
+        // enters its box.
+        struct StackEntry {
+            int32_t ref;  // as Node::child
+            float t;
+        };
+        // Entries every traversal's stack holds: each level leaves at most NodeWidth - 1 behind.
+        static constexpr int StackSize = (NodeWidth - 1) * MaxDepth + 8;
 
         // What one traversal did (TraverseCounted): nodes whose children were box-tested, leaf
         // blocks box-tested, and primitive slots handed to the callback.

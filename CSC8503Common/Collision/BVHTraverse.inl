@@ -35,8 +35,7 @@ inline void BVH8PrefetchChild(const BVH8& bvh, int32_t ref) {
 
 // Inserts e into list[0..count) kept in descending t (the nearest last, popped first); every
 // traversal here orders a node's passed children so.
-template <class Entry>
-inline void InsertDescending(Entry* list, int& count, const Entry& e) {
+inline void InsertDescending(BVH8::StackEntry* list, int& count, const BVH8::StackEntry& e) {
     int j = count++;
     while (j > 0 && list[j - 1].t < e.t) {
         list[j] = list[j - 1];
@@ -53,13 +52,8 @@ bool TraverseBVH8(const BVH8& bvh, const BVHRay& ray, float& tmax, Fn&& fn, Pre&
         return false;
     }
     constexpr uint32_t Width = BVH8::NodeWidth;
-    struct Entry {
-        int32_t ref;
-        float t;
-    };
-    // Depth is capped at build time (MaxDepth); each level leaves at most NodeWidth - 1 entries.
-    constexpr int StackSize = (Width - 1) * BVH8::MaxDepth + 8;
-    Entry stack[StackSize];
+    using Entry = BVH8::StackEntry;
+    Entry stack[BVH8::StackSize];
     int sp = 0;
     const Lanes lanes(ray);
     const BVH8::Node* const nodes = bvh.NodeData();
@@ -98,7 +92,7 @@ bool TraverseBVH8(const BVH8& bvh, const BVHRay& ray, float& tmax, Fn&& fn, Pre&
                         }
                     }
                 }
-                assert(sp + count - 1 <= StackSize && "deeper than the build allows (MaxDepth)");
+                assert(sp + count - 1 <= BVH8::StackSize && "deeper than the build allows (MaxDepth)");
                 for (int i = 0; i < count - 1; ++i) {
                     stack[sp++] = hit[i];
                 }

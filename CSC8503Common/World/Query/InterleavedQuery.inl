@@ -13,17 +13,13 @@
 void ClosestInterleaved(const WorldBVHDetail::QueryData& d, const Ray* rays, int count, const RaycastSettings& settings,
                         RayCollision* out, uint8_t* hit) {
     constexpr int MaxRays = static_cast<int>(WorldBVH::PacketRays);
-    constexpr int StackSize = (BVH8::NodeWidth - 1) * BVH8::MaxDepth + 8;
     struct Walk {
-        struct Entry {
-            int32_t ref;
-            float t;
-        };
+        using Entry = BVH8::StackEntry;
         const BVH8* tree;  // the delta tree, then the main tree; null when done
         const WorldBVHDetail::SlotShape* slots;
         int32_t ref;
         int sp;
-        Entry stack[StackSize];
+        Entry stack[BVH8::StackSize];
     };
     static_assert(std::is_trivially_destructible_v<Lanes>, "constructed in place, never destroyed");
     alignas(Lanes) unsigned char lanesStorage[sizeof(Lanes) * MaxRays];

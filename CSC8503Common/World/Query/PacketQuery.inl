@@ -75,12 +75,8 @@ void TraversePacket(const BVH8& bvh, const BVHRay* rays, const Lanes* lanes, int
         return;
     }
     constexpr uint32_t Width = BVH8::NodeWidth;
-    struct Entry {
-        int32_t ref;
-        float t;
-    };
-    constexpr int StackSize = (Width - 1) * BVH8::MaxDepth + 8;
-    Entry stack[StackSize];
+    using Entry = BVH8::StackEntry;
+    Entry stack[BVH8::StackSize];
     int sp = 0;
     const PacketLanes packet(rays, count);
     float reach = 0.0f;  // the farthest any ray still looks

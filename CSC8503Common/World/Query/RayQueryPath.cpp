@@ -1,6 +1,6 @@
 #include "RayQueryPath.h"
 
-#include "WorldBVHQueryPaths.h"
+#include "QueryPathTable.h"
 
 #include <atomic>
 #include <cstdio>

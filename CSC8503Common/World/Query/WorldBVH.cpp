@@ -30,6 +30,21 @@ namespace {
     }
 }
 
+void WorldBVHDetail::CopyFilters(const GameObject& o, SlotShape& s) {
+    s.filterBits = o.IsActive() ? LayerBit(o.GetLayer()) : 0u;
+    s.worldID = o.GetWorldID();
+}
+
+WorldBVH::SlotShape WorldBVH::MakeSlot(const GameObject& o) {
+    SlotShape s;
+    s.object = const_cast<GameObject*>(&o);
+    CopyFilters(o, s);
+    if (const CollisionVolume* v = o.GetBoundingVolume()) {
+        s.shape = v->MakePlainShape(o.GetConstTransform());
+    }
+    return s;
+}
+
 WorldBVH::Tracking& WorldBVH::Track(const GameObject& o) {
     const uint32_t h = o.GetWorldHandle();
     if (h >= tracking.size()) {

@@ -1,20 +1,10 @@
 #pragma once
-// The per-instruction-set query functions behind WorldBVH::Closest, Any and All (RayQueryPath.h
-// says how one is chosen). Each is WorldBVHQuery.inl compiled in a namespace of its own: the
-// baseline in WorldBVHQuery.cpp, the others in WorldBVHQueryAVX2.cpp and WorldBVHQueryAVX512.cpp.
-//
-// Target regions: an instruction-set file includes every header first and only then opens its
-// target region (#pragma GCC target, or clang's attribute pragma) and includes the traversal.
-// Only functions defined inside the region are compiled for the instruction set; the inline
-// functions all files share (std::, the collectors, the shape tests) were defined before it and
-// keep their baseline code, so whichever copy the linker keeps runs on any CPU.
-#include "RayQueryPath.h"
+// The functions of one instruction-set path of the world query (RayQueryPath.h chooses one), and
+// the paths this build holds. Each path is QueryPathUnit.inl compiled in a namespace of its own,
+// in a translation unit that CMake generates (ncl_add_query_path, Query/CMakeLists.txt).
 #include "WorldBVH.h"
 
 #include <cstdint>
-#include <new>
-#include <optional>
-#include <type_traits>
 #include <vector>
 
 #if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
@@ -24,11 +14,12 @@
 #endif
 
 namespace NCL::CSC8503::WorldBVHDetail {
+    // WorldBVH's queries on one path, on the data of an up-to-date structure.
     struct QueryPathFunctions {
         bool (*closest)(const QueryData&, const Ray&, const RaycastSettings&, RayCollision&);
         bool (*any)(const QueryData&, const Ray&, const RaycastSettings&, RayCollision&);
         void (*all)(const QueryData&, const Ray&, const RaycastSettings&, std::vector<RayCollision>&);
-        // Closest for rays[0..count), count <= 16 (WorldBVHPacket.inl).
+        // Closest for rays[0..count), count <= WorldBVH::PacketRays (PacketQuery.inl).
         void (*closestPacket)(const QueryData&, const Ray*, int, const RaycastSettings&, RayCollision*, uint8_t*);
     };
     extern const QueryPathFunctions BaselinePath;
@@ -36,6 +27,6 @@ namespace NCL::CSC8503::WorldBVHDetail {
     extern const QueryPathFunctions AVX2Path;
     extern const QueryPathFunctions AVX512Path;
 #endif
-    // The functions of ActiveRayQueryPath().
+    // The functions of ActiveRayQueryPath() (RayQueryPath.h).
     const QueryPathFunctions& ActiveQueryPath();
 }
