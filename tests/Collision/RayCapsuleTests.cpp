@@ -151,8 +151,10 @@ namespace RayCapsuleTestsHelpers {
             const bool sphHit = CD::RaySphereIntersection(ray, t, sphere, sph);
             ASSERT_EQ(capHit, sphHit) << i;
             if (capHit) {
-                EXPECT_NEAR(cap.rayDistance, sph.rayDistance, 1e-5f) << i;
-                EXPECT_TRUE(Near(cap.collidedAt, sph.collidedAt, 1e-5f)) << i;
+                // Rounding e across the surface moves the hit along the ray by e / cos(incidence).
+                const float slack = 1.0f / std::max(-Vector3::Dot(sph.normal, ray.GetDirection()), 0.01f);
+                EXPECT_NEAR(cap.rayDistance, sph.rayDistance, 1e-5f * slack) << i;
+                EXPECT_TRUE(Near(cap.collidedAt, sph.collidedAt, 1e-5f * slack)) << i;
                 EXPECT_TRUE(Near(cap.normal, sph.normal, 1e-4f)) << i;
             }
         }

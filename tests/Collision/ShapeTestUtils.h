@@ -4,7 +4,6 @@
 // (signed distances, surface gradients, a slab test and a sphere-tracing march) written here
 // independently of the engine so that the engine's answers can be checked against it.
 #include "AABBVolume.h"
-#include "Sampler.h"
 #include "CapsuleVolume.h"
 #include "CollisionDetection.h"
 #include "GameObject.h"
@@ -14,6 +13,7 @@
 #include "RaycastSettings.h"
 #include "SphereVolume.h"
 #include "Transform.h"
+#include "Support/RandomScene.h"
 
 #include <gtest/gtest.h>
 
@@ -103,21 +103,9 @@ namespace ShapeTestUtils {
 
     // ---- The four solid volumes behind one description ---------------------------------------
 
-    enum class Kind { Sphere, AABB, OBB, Capsule };
-
-    inline const char* KindName(Kind k) {
-        switch (k) {
-            case Kind::Sphere:
-                return "Sphere";
-            case Kind::AABB:
-                return "AABB";
-            case Kind::OBB:
-                return "OBB";
-            case Kind::Capsule:
-                return "Capsule";
-        }
-        return "?";
-    }
+    // Kinds in the tests' one numbering (RandomScene.h); a ShapeDesc holds one of the four solids.
+    using Kind = RandomScene::VolumeKind;
+    using RandomScene::KindName;
 
     struct ShapeDesc {
         Kind kind = Kind::Sphere;
@@ -141,6 +129,9 @@ namespace ShapeTestUtils {
                 return std::make_unique<OBBVolume>(s.halfDims);
             case Kind::Capsule:
                 return std::make_unique<CapsuleVolume>(s.halfHeight, s.radius);
+            case Kind::Mesh:
+            case Kind::None:
+                break;
         }
         return nullptr;
     }
@@ -164,6 +155,9 @@ namespace ShapeTestUtils {
                 return CD::RayOBBIntersection(r, t, static_cast<const OBBVolume&>(vol), c, hitFromInside);
             case Kind::Capsule:
                 return CD::RayCapsuleIntersection(r, t, static_cast<const CapsuleVolume&>(vol), c, hitFromInside);
+            case Kind::Mesh:
+            case Kind::None:
+                break;
         }
         return false;
     }
@@ -353,23 +347,8 @@ namespace ShapeTestUtils {
         return m;
     }
 
-    // Shoemake's uniform random rotation.
-    inline Quaternion RandomOrientation(std::mt19937& rng) {
-        NCL::Maths::DoubleDistribution u(0.0, 1.0);
-        const double u1 = u(rng), u2 = u(rng), u3 = u(rng);
-        const double twoPi = 2.0 * 3.14159265358979323846;
-        const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
-        return Quaternion(float(a * std::sin(twoPi * u2)), float(a * std::cos(twoPi * u2)),
-                          float(b * std::sin(twoPi * u3)), float(b * std::cos(twoPi * u3)));
-    }
-
-    inline Vector3 RandomUnitVector(std::mt19937& rng) {
-        std::normal_distribution<float> n(0.0f, 1.0f);
-        for (;;) {
-            const Vector3 v(n(rng), n(rng), n(rng));
-            if (v.Length() > 1e-3f) return v.Normalised();
-        }
-    }
+    using RandomScene::RandomOrientation;
+    using RandomScene::RandomUnitVector;
 
     inline Vector3 RandomInBox(std::mt19937& rng, const Vector3& half) {
         NCL::Maths::FloatDistribution u(-1.0f, 1.0f);

@@ -1,13 +1,13 @@
 // Picking as the demo does it: project an object's centre to a pixel (GLM as the oracle), build the
 // mouse ray there and ask the world what it hits, for hundreds of camera poses and every volume.
 #include "AABBVolume.h"
-#include "Sampler.h"
 #include "CapsuleVolume.h"
 #include "CollisionDetection.h"
 #include "GameObject.h"
 #include "GameWorld.h"
 #include "OBBVolume.h"
 #include "SphereVolume.h"
+#include "Support/RandomScene.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -46,10 +46,7 @@ namespace MouseRayPickTests {
         return glm::translate(v, -ToGlm(c.GetPosition()));
     }
 
-    Quaternion RandomOrientation(std::mt19937& rng) {
-        std::normal_distribution<float> g(0.0f, 1.0f);
-        return Quaternion(g(rng), g(rng), g(rng), g(rng)).Normalised();
-    }
+    using RandomScene::RandomOrientation;
 
     // A volume of the given type with sizes 0.2-3, and the radius of a sphere that bounds it.
     std::unique_ptr<CollisionVolume> RandomVolume(VolumeType type, std::mt19937& rng, float& boundingRadius) {
@@ -87,7 +84,7 @@ namespace MouseRayPickTests {
     // A camera pose (pitch in [-80, 80], yaw in [0, 360), fov 30-90), a window of some aspect
     // ratio, and a view-space spot within 80% of the frustum for an object of bounding radius
     // `extent`, deep enough that the near plane (where the ray starts) is clear of it.
-    Scene RandomScene(std::mt19937& rng, float extent) {
+    Scene RandomView(std::mt19937& rng, float extent) {
         Scene s;
         s.camera = Camera(Uniform(rng, -80.0f, 80.0f), Uniform(rng, 0.0f, 360.0f),
                           Vector3(Uniform(rng, -50.0f, 50.0f), Uniform(rng, -50.0f, 50.0f), Uniform(rng, -50.0f, 50.0f)));
@@ -127,7 +124,7 @@ namespace MouseRayPickTests {
         for (int i = 0; i < poses; ++i) {
             float extent = 0.0f;
             auto volume = RandomVolume(type, rng, extent);
-            const Scene s = RandomScene(rng, extent);
+            const Scene s = RandomView(rng, extent);
             const glm::dvec3 centre = WorldPoint(s, s.viewPointDir * s.depth);
 
             GameWorld world;
@@ -187,7 +184,7 @@ namespace MouseRayPickTests {
         for (int i = 0; i < 400; ++i) {
             float extent = 0.0f;
             auto volume = RandomVolume(types[i % 4], rng, extent);
-            Scene s = RandomScene(rng, extent);
+            Scene s = RandomView(rng, extent);
             s.depth += 3.0 * extent;  // L >= 4 r, so theta <= 30 degrees
             const glm::dvec3 viewCentre = s.viewPointDir * s.depth;
             const glm::dvec3 centre = WorldPoint(s, viewCentre);

@@ -10,9 +10,9 @@
 #include <array>
 #include <vector>
 
-using namespace NCL::CSC8503;
-
 namespace RayCollectorsTests {
+    using namespace NCL::CSC8503;
+
     RayCollision Hit(float distance, float marker) {
         RayCollision c;
         c.rayDistance = distance;

@@ -140,11 +140,11 @@ namespace RayQueryPathTests {
                 }
             }
             for (int i = 0; i < 40; ++i) {  // a few incoherent packets
-                rays[size_t(UniformInt(rng, 0, int(rays.size()) - 1))] = Ray(RandomPoint(rng, 30.0f), RandomUnit(rng));
+                rays[size_t(UniformInt(rng, 0, int(rays.size()) - 1))] = Ray(RandomPoint(rng, 30.0f), RandomUnitVector(rng));
             }
             // Then rays in every direction: no packet holds, each run of 16 is walked interleaved.
             for (int i = 0; i < 1600; ++i) {
-                rays.push_back(Ray(RandomPoint(rng, 30.0f), RandomUnit(rng)));
+                rays.push_back(Ray(RandomPoint(rng, 30.0f), RandomUnitVector(rng)));
             }
             for (int variant = 0; variant < 3; ++variant) {
                 RaycastSettings settings;

@@ -1,11 +1,11 @@
 // Transform's model matrix and axes, and CollisionDetection::BuildRayFromModelMatrix, against GLM.
 #include "CollisionDetection.h"
-#include "Sampler.h"
 #include "Matrix4.h"
 #include "Quaternion.h"
 #include "Vector3.h"
 #include "Ray.h"
 #include "Transform.h"
+#include "Support/RandomScene.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -30,14 +30,7 @@ namespace TransformTests {
 
     using NCL::Maths::Uniform;
 
-    Vector3 RandomAxis(std::mt19937& rng) {
-        std::normal_distribution<float> g(0.0f, 1.0f);
-        Vector3 v;
-        do {
-            v = Vector3(g(rng), g(rng), g(rng));
-        } while (v.Length() < 1e-3f);
-        return v.Normalised();
-    }
+    using RandomScene::RandomUnitVector;
 
     // Component-wise within tol.
     testing::AssertionResult VecNear(const Vector3& a, const glm::dvec3& b, double tol) {
@@ -58,7 +51,7 @@ namespace TransformTests {
     Pose RandomPose(std::mt19937& rng, float minScale, float maxScale) {
         Pose p;
         const Vector3 pos(Uniform(rng, -1000.0f, 1000.0f), Uniform(rng, -1000.0f, 1000.0f), Uniform(rng, -1000.0f, 1000.0f));
-        const Vector3 axis = RandomAxis(rng);
+        const Vector3 axis = RandomUnitVector(rng);
         const float degrees = Uniform(rng, -360.0f, 360.0f);
         const Vector3 scale(Uniform(rng, minScale, maxScale), Uniform(rng, minScale, maxScale), Uniform(rng, minScale, maxScale));
         p.transform.SetPosition(pos).SetOrientation(Quaternion::AxisAngleToQuaternion(axis, degrees)).SetScale(scale);
@@ -185,7 +178,7 @@ namespace TransformTests {
         // The same rotation at scale 1 and at scale 37: one direction.
         std::mt19937 rng(3005);
         for (int i = 0; i < 200; ++i) {
-            const Vector3 axis = RandomAxis(rng);
+            const Vector3 axis = RandomUnitVector(rng);
             const float degrees = Uniform(rng, -180.0f, 180.0f);
             const Matrix4 rot = Matrix4::Rotation(degrees, axis);
             const Ray unit = CD::BuildRayFromModelMatrix(rot);

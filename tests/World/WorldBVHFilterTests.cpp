@@ -4,7 +4,6 @@
 //
 //   2000 random volumes in a 40-unit cube; random rays from inside and outside it.
 #include "AABBVolume.h"
-#include "Sampler.h"
 #include "CapsuleVolume.h"
 #include "GameObject.h"
 #include "GameWorld.h"
@@ -12,6 +11,7 @@
 #include "Ray.h"
 #include "RaycastSettings.h"
 #include "SphereVolume.h"
+#include "Support/RandomScene.h"
 
 #include <gtest/gtest.h>
 
@@ -32,24 +32,22 @@ namespace WorldBVHFilterTests {
     using NCL::CSC8503::GameWorld;
     using NCL::CSC8503::RaycastMode;
     using NCL::CSC8503::RaycastSettings;
-    using NCL::Maths::Quaternion;
     using NCL::Maths::Vector3;
 
     using NCL::Maths::Uniform;
     using NCL::Maths::UniformInt;
-    Vector3 RandomPoint(std::mt19937& rng, float e) { return {Uniform(rng, -e, e), Uniform(rng, -e, e), Uniform(rng, -e, e)}; }
+    using RandomScene::RandomPoint;
 
     void AddRandomObject(GameWorld& world, std::mt19937& rng) {
         auto o = std::make_unique<GameObject>();
         const float s = Uniform(rng, 0.3f, 2.0f);
-        switch (UniformInt(rng, 0, 3)) {
-            case 0: o->SetBoundingVolume(std::make_unique<SphereVolume>(s)); break;
-            case 1: o->SetBoundingVolume(std::make_unique<AABBVolume>(Vector3(s, 0.5f * s, 1.5f * s))); break;
-            case 2: o->SetBoundingVolume(std::make_unique<OBBVolume>(Vector3(s, 0.7f * s, 1.2f * s))); break;
+        switch (RandomScene::RandomKind(rng, RandomScene::kAnalyticKinds)) {
+            case RandomScene::VolumeKind::Sphere: o->SetBoundingVolume(std::make_unique<SphereVolume>(s)); break;
+            case RandomScene::VolumeKind::AABB: o->SetBoundingVolume(std::make_unique<AABBVolume>(Vector3(s, 0.5f * s, 1.5f * s))); break;
+            case RandomScene::VolumeKind::OBB: o->SetBoundingVolume(std::make_unique<OBBVolume>(Vector3(s, 0.7f * s, 1.2f * s))); break;
             default: o->SetBoundingVolume(std::make_unique<CapsuleVolume>(2.0f * s, 0.5f * s)); break;
         }
-        std::normal_distribution<float> g(0.0f, 1.0f);
-        o->GetTransform().SetPosition(RandomPoint(rng, 20.0f)).SetOrientation(Quaternion(g(rng), g(rng), g(rng), g(rng)));
+        o->GetTransform().SetPosition(RandomPoint(rng, 20.0f)).SetOrientation(RandomScene::RandomOrientation(rng));
         o->SetLayer(UniformInt(rng, 0, 3));
         world.AddGameObject(std::move(o));
     }

@@ -1,30 +1,18 @@
 #pragma once
 // Shared by the acceleration-structure tests (WorldBVHUpdateTests.cpp, WorldBVHBuildTests.cpp):
-// random objects of every volume type (some without one), and the check that the accelerated
+// random objects of every volume kind (some without a volume), and the check that the accelerated
 // queries equal RaycastExhaustive bit for bit on random rays.
 #include "WorldRaycastPropertySupport.h"
-
-#include <cstdlib>
 
 namespace WorldBVHTestSupport {
     using namespace WorldRaycastPropertySupport;
     using NCL::CSC8503::RaycastMode;
 
-    inline int Scaled(int n) {
-        const char* s = std::getenv("NCL_BVH_TEST_RAYS");
-        const double v = s ? std::atof(s) : 1.0;
-        return std::max(1, static_cast<int>(n * (v > 0.0 ? v : 1.0)));
-    }
+    using RandomScene::Scaled;
 
+    // A volume of any kind, None included (an object without one), sizes in [0.3, 3).
     inline std::unique_ptr<NCL::CSC8503::CollisionVolume> RandomVolume(std::mt19937& rng) {
-        const float s = Uniform(rng, 0.3f, 3.0f);
-        switch (UniformInt(rng, 0, 4)) {
-            case 0: return std::make_unique<SphereVolume>(s);
-            case 1: return std::make_unique<AABBVolume>(Vector3(s, Uniform(rng, 0.3f, 3.0f), Uniform(rng, 0.3f, 3.0f)));
-            case 2: return std::make_unique<OBBVolume>(Vector3(s, Uniform(rng, 0.3f, 3.0f), Uniform(rng, 0.3f, 3.0f)));
-            case 3: return std::make_unique<CapsuleVolume>(s + Uniform(rng, 0.0f, 2.0f), s);
-            default: return nullptr;
-        }
+        return RandomScene::RandomVolume(rng, RandomScene::RandomKind(rng, RandomScene::kAllKinds), 0.3f, 3.0f);
     }
     inline GameObject* AddRandom(GameWorld& world, std::mt19937& rng, float extent) {
         auto o = std::make_unique<GameObject>();
@@ -39,7 +27,7 @@ namespace WorldBVHTestSupport {
     inline int Mismatches(const GameWorld& world, std::mt19937& rng, float extent, int count) {
         int bad = 0;
         for (int i = 0; i < count; ++i) {
-            const Ray r(RandomPoint(rng, extent * 1.2f), RandomUnit(rng));
+            const Ray r(RandomPoint(rng, extent * 1.2f), RandomUnitVector(rng));
             RaycastSettings s;
             s.hitFromInside = i % 3 == 0;
             s.layerMask = AllLayers;

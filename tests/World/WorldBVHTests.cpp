@@ -4,9 +4,7 @@
 // and RaycastAll must give what RaycastExhaustive gives, exactly (same objects, bit-identical
 // distances, points and normals). NCL_BVH_TEST_RAYS scales the ray counts (default 1).
 #include "AABBVolume.h"
-#include "Sampler.h"
 #include "CapsuleVolume.h"
-#include "MeshVolume.h"
 #include "CollisionDetection.h"
 #include "GameObject.h"
 #include "GameWorld.h"
@@ -15,6 +13,7 @@
 #include "Ray.h"
 #include "RaycastSettings.h"
 #include "SphereVolume.h"
+#include "Support/RandomScene.h"
 
 #include <gtest/gtest.h>
 
@@ -48,33 +47,18 @@ namespace WorldBVHTests {
     using NCL::Maths::Vector3;
     namespace CD = NCL::CSC8503::CollisionDetection;
 
-    // Ray count multiplier from NCL_BVH_TEST_RAYS (a positive number; default 1).
-    double RayScale() {
-        const char* s = std::getenv("NCL_BVH_TEST_RAYS");
-        const double v = s ? std::atof(s) : 1.0;
-        return v > 0.0 ? v : 1.0;
-    }
-    int Scaled(int n) { return std::max(1, static_cast<int>(n * RayScale())); }
-
     using NCL::Maths::Uniform;
     using NCL::Maths::UniformInt;
-    bool Chance(std::mt19937& rng, float p) { return Uniform(rng, 0.0f, 1.0f) < p; }
+    using RandomScene::Chance;
+    using RandomScene::RandomOrientation;
+    using RandomScene::RandomUnitVector;
+    using RandomScene::RayScale;
+    using RandomScene::Scaled;
+    using RandomScene::VolumeKind;
 
-    Vector3 RandomUnit(std::mt19937& rng) {
-        std::normal_distribution<float> g(0.0f, 1.0f);
-        Vector3 v;
-        do {
-            v = Vector3(g(rng), g(rng), g(rng));
-        } while (v.Length() < 1e-3f);
-        return v.Normalised();
-    }
-    Quaternion RandomOrientation(std::mt19937& rng) {
-        std::normal_distribution<float> g(0.0f, 1.0f);
-        return Quaternion(g(rng), g(rng), g(rng), g(rng)).Normalised();
-    }
     // Mostly random directions, some along axes or in axis planes (zero components).
     Vector3 RandomDirection(std::mt19937& rng) {
-        Vector3 d = RandomUnit(rng);
+        Vector3 d = RandomUnitVector(rng);
         if (Chance(rng, 0.1f)) {
             d[UniformInt(rng, 0, 2)] = 0.0f;
         }
@@ -84,32 +68,6 @@ namespace WorldBVHTests {
             d[a] = Chance(rng, 0.5f) ? 1.0f : -1.0f;
         }
         return d;
-    }
-
-    // A random tetrahedron (4 triangles, outward) with vertices within `size` of its origin.
-    std::shared_ptr<const NCL::CSC8503::TriangleMesh> RandomTetrahedron(std::mt19937& rng, float size) {
-        std::vector<Vector3> v = {{size, 0, 0}, {0, size, 0}, {0, 0, size}, {-size, -size, -size}};
-        for (Vector3& p : v) {
-            p += Vector3(Uniform(rng, -0.3f, 0.3f), Uniform(rng, -0.3f, 0.3f), Uniform(rng, -0.3f, 0.3f)) * size;
-        }
-        auto mesh = std::make_shared<NCL::CSC8503::TriangleMesh>();
-        std::string error;
-        EXPECT_TRUE(NCL::CSC8503::TriangleMesh::Create(std::move(v), {0, 1, 2, 0, 3, 1, 1, 3, 2, 2, 3, 0}, *mesh, error)) << error;
-        return mesh;
-    }
-
-    // A random volume of one of the kinds (0 sphere, 1 AABB, 2 OBB, 3 capsule, 4 mesh).
-    std::unique_ptr<NCL::CSC8503::CollisionVolume> RandomVolume(std::mt19937& rng, int kind, float lo, float hi) {
-        switch (kind) {
-            case 4: return std::make_unique<NCL::CSC8503::MeshVolume>(RandomTetrahedron(rng, Uniform(rng, lo, hi)), Chance(rng, 0.3f));
-            case 0: return std::make_unique<SphereVolume>(Uniform(rng, lo, hi));
-            case 1: return std::make_unique<AABBVolume>(Vector3(Uniform(rng, lo, hi), Uniform(rng, lo, hi), Uniform(rng, lo, hi)));
-            case 2: return std::make_unique<OBBVolume>(Vector3(Uniform(rng, lo, hi), Uniform(rng, lo, hi), Uniform(rng, lo, hi)));
-            default: {
-                const float r = Uniform(rng, lo, hi);
-                return std::make_unique<CapsuleVolume>(r + Uniform(rng, 0.0f, hi), r);
-            }
-        }
     }
 
     struct WorldSpec {
@@ -126,36 +84,14 @@ namespace WorldBVHTests {
         GameObject* previous = nullptr;
         for (int i = 0; i < spec.count; ++i) {
             auto o = std::make_unique<GameObject>();
-            const int kind = UniformInt(rng, 0, 4);
+            const VolumeKind kind = RandomScene::RandomKind(rng, RandomScene::kSolidKinds);
             if (previous && Chance(rng, 0.05f)) {
                 // An exact copy of the previous object: same volume kind and size, same transform.
-                const NCL::CSC8503::CollisionVolume* v = previous->GetBoundingVolume();
-                if (v) {
-                    switch (v->type) {
-                        case NCL::CSC8503::VolumeType::Sphere:
-                            o->SetBoundingVolume(std::make_unique<SphereVolume>(static_cast<const SphereVolume*>(v)->GetRadius()));
-                            break;
-                        case NCL::CSC8503::VolumeType::AABB:
-                            o->SetBoundingVolume(std::make_unique<AABBVolume>(static_cast<const AABBVolume*>(v)->GetHalfDimensions()));
-                            break;
-                        case NCL::CSC8503::VolumeType::OBB:
-                            o->SetBoundingVolume(std::make_unique<OBBVolume>(static_cast<const OBBVolume*>(v)->GetHalfDimensions()));
-                            break;
-                        case NCL::CSC8503::VolumeType::Mesh: {
-                            const auto* m = static_cast<const NCL::CSC8503::MeshVolume*>(v);
-                            o->SetBoundingVolume(std::make_unique<NCL::CSC8503::MeshVolume>(m->GetSharedMesh(), m->CullsBackFaces()));
-                            break;
-                        }
-                        default: {
-                            const auto* c = static_cast<const CapsuleVolume*>(v);
-                            o->SetBoundingVolume(std::make_unique<CapsuleVolume>(c->GetHalfHeight(), c->GetRadius()));
-                        }
-                    }
-                }
+                o->SetBoundingVolume(RandomScene::CopyVolume(previous->GetBoundingVolume()));
                 o->GetTransform() = previous->GetTransform();
             } else {
                 if (!Chance(rng, 0.03f)) {
-                    o->SetBoundingVolume(RandomVolume(rng, kind, spec.sizeLo, spec.sizeHi));
+                    o->SetBoundingVolume(RandomScene::RandomVolume(rng, kind, spec.sizeLo, spec.sizeHi));
                 }
                 const Vector3 p(Uniform(rng, -spec.extent, spec.extent),
                                 Uniform(rng, -spec.extent, spec.extent) * spec.flatness,
@@ -286,7 +222,7 @@ namespace WorldBVHTests {
             } else if (kind <= 5) {
                 // From inside (at the centre or near it).
                 const Vector3 c = o->GetTransform().GetPosition();
-                rays.emplace_back(c + RandomUnit(rng) * Uniform(rng, 0.0f, 0.2f), RandomDirection(rng));
+                rays.emplace_back(c + RandomUnitVector(rng) * Uniform(rng, 0.0f, 0.2f), RandomDirection(rng));
             } else if (kind == 6 || kind == 7) {
                 // Grazing: tangent to a sphere around the object's centre (the object's own sphere
                 // when it is one), started some way back along the tangent.
@@ -295,8 +231,8 @@ namespace WorldBVHTests {
                 if (const auto* v = o->GetBoundingVolume(); v && v->type == NCL::CSC8503::VolumeType::Sphere) {
                     radius = static_cast<const SphereVolume*>(v)->GetRadius();
                 }
-                const Vector3 n = RandomUnit(rng);
-                Vector3 t = Vector3::Cross(n, RandomUnit(rng));
+                const Vector3 n = RandomUnitVector(rng);
+                Vector3 t = Vector3::Cross(n, RandomUnitVector(rng));
                 if (t.Length() < 1e-3f) {
                     t = Vector3::Cross(n, Vector3(1, 0, 0));
                 }
@@ -324,7 +260,7 @@ namespace WorldBVHTests {
             } else {
                 // Aimed at an object's centre from outside.
                 const Vector3 c = o->GetTransform().GetPosition();
-                const Vector3 from = c + RandomUnit(rng) * Uniform(rng, 3.0f, 40.0f);
+                const Vector3 from = c + RandomUnitVector(rng) * Uniform(rng, 3.0f, 40.0f);
                 rays.emplace_back(from, c - from);
             }
         }
@@ -401,13 +337,13 @@ namespace WorldBVHTests {
         GameWorld world;
         for (int i = 0; i < 300; ++i) {
             auto o = std::make_unique<GameObject>();
-            o->SetBoundingVolume(RandomVolume(rng, i % 4, 0.2f, 3.0f));
+            o->SetBoundingVolume(RandomScene::RandomVolume(rng, VolumeKind(i % RandomScene::kAnalyticKinds), 0.2f, 3.0f));
             o->GetTransform().SetPosition(Vector3(5, 5, 5)).SetOrientation(RandomOrientation(rng));
             world.AddGameObject(std::move(o));
         }
         Tally tally;
         for (int i = 0; i < Scaled(400); ++i) {
-            const Ray r(Vector3(5, 5, 5) + RandomUnit(rng) * Uniform(rng, 0.0f, 10.0f), RandomDirection(rng));
+            const Ray r(Vector3(5, 5, 5) + RandomUnitVector(rng) * Uniform(rng, 0.0f, 10.0f), RandomDirection(rng));
             for (const RaycastSettings& s : SettingsFor(world, rng, r)) {
                 Compare(world, r, s, tally);
             }
@@ -459,7 +395,7 @@ namespace WorldBVHTests {
         const Vector2 screen(160, 90);
         const int step = std::max(1, static_cast<int>(4 / RayScale()));
         for (int cam = 0; cam < 4; ++cam) {
-            Camera c(Uniform(rng, -40.0f, 10.0f), Uniform(rng, 0.0f, 360.0f), RandomUnit(rng) * 90.0f);
+            Camera c(Uniform(rng, -40.0f, 10.0f), Uniform(rng, 0.0f, 360.0f), RandomUnitVector(rng) * 90.0f);
             for (int y = 0; y < 90; y += step) {
                 for (int x = 0; x < 160; x += step) {
                     const Ray r = CD::BuildRayFromMouse(c, Vector2(x + 0.5f, y + 0.5f), screen);

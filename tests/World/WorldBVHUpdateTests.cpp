@@ -4,7 +4,6 @@
 #include "WorldBVHTestSupport.h"
 
 #include "AABBVolume.h"
-#include "Sampler.h"
 #include "CapsuleVolume.h"
 #include "GameObject.h"
 #include "GameWorld.h"
@@ -131,7 +130,7 @@ namespace WorldBVHUpdateTests {
                             if (o) o->GetTransform().SetPosition(RandomPoint(rng, extent * 4.0f));
                             break;
                         default:
-                            if (o) o->GetTransform().SetPosition(o->GetTransform().GetPosition() + RandomUnit(rng) * 0.5f);
+                            if (o) o->GetTransform().SetPosition(o->GetTransform().GetPosition() + RandomUnitVector(rng) * 0.5f);
                     }
                 }
                 if (round == rounds / 2 && start < 3000) {
@@ -158,7 +157,7 @@ namespace WorldBVHUpdateTests {
         }
         std::vector<Vector3> velocity;
         for (size_t i = 0; i < world.GetObjectCount(); ++i) {
-            velocity.push_back(RandomUnit(rng) * Uniform(rng, 0.0f, 3.0f));
+            velocity.push_back(RandomUnitVector(rng) * Uniform(rng, 0.0f, 3.0f));
         }
         int bad = 0;
         for (int frame = 0; frame < 30; ++frame) {
@@ -229,7 +228,7 @@ namespace WorldBVHUpdateTests {
         }
         std::vector<Ray> rays;
         for (int i = 0; i < Scaled(20000); ++i) {
-            rays.emplace_back(RandomPoint(rng, 90.0f), RandomUnit(rng));
+            rays.emplace_back(RandomPoint(rng, 90.0f), RandomUnitVector(rng));
         }
         rays.emplace_back();  // an invalid ray among them
         RaycastSettings s;

@@ -3,7 +3,6 @@
 // random worlds and cases, and brute force as the oracle: every object's own shape test, filtered
 // by hand.
 #include "AABBVolume.h"
-#include "Sampler.h"
 #include "CapsuleVolume.h"
 #include "CollisionDetection.h"
 #include "GameObject.h"
@@ -13,7 +12,10 @@
 #include "Ray.h"
 #include "RaycastSettings.h"
 #include "SphereVolume.h"
+#include "Support/RandomScene.h"
+
 #include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -21,8 +23,6 @@
 #include <memory>
 #include <random>
 #include <set>
-#include <gtest/gtest.h>
-
 #include <cstring>
 #include <sstream>
 #include <string>
@@ -52,40 +52,28 @@ namespace WorldRaycastPropertySupport {
 
     using NCL::Maths::Uniform;
     using NCL::Maths::UniformInt;
-    inline bool Chance(std::mt19937& rng, float p) { return Uniform(rng, 0.0f, 1.0f) < p; }
-
-    inline Vector3 RandomUnit(std::mt19937& rng) {
-        std::normal_distribution<float> g(0.0f, 1.0f);
-        Vector3 v;
-        do {
-            v = Vector3(g(rng), g(rng), g(rng));
-        } while (v.Length() < 1e-3f);
-        return v.Normalised();
-    }
-    inline Quaternion RandomOrientation(std::mt19937& rng) {
-        std::normal_distribution<float> g(0.0f, 1.0f);
-        return Quaternion(g(rng), g(rng), g(rng), g(rng)).Normalised();
-    }
-    inline Vector3 RandomPoint(std::mt19937& rng, float half) {
-        return {Uniform(rng, -half, half), Uniform(rng, -half, half), Uniform(rng, -half, half)};
-    }
+    using RandomScene::Chance;
+    using RandomScene::RandomOrientation;
+    using RandomScene::RandomPoint;
+    using RandomScene::RandomUnitVector;
+    using RandomScene::VolumeKind;
 
     // What one object was made of, so that an exact duplicate can be made.
     struct Recipe {
-        int kind = 0;  // 0 sphere, 1 AABB, 2 OBB, 3 capsule, 4 no volume
+        VolumeKind kind = VolumeKind::Sphere;  // an analytic solid or None
         Vector3 position;
         Quaternion orientation;
         Vector3 size;  // sphere: x = r; boxes: half sizes; capsule: x = half height, y = radius
     };
 
     inline std::unique_ptr<GameObject> Make(const Recipe& r) {
-        auto o = std::make_unique<GameObject>("k" + std::to_string(r.kind));
+        auto o = std::make_unique<GameObject>(RandomScene::KindName(r.kind));
         o->GetTransform().SetPosition(r.position).SetOrientation(r.orientation);
         switch (r.kind) {
-            case 0: o->SetBoundingVolume(std::make_unique<SphereVolume>(r.size.x)); break;
-            case 1: o->SetBoundingVolume(std::make_unique<AABBVolume>(r.size)); break;
-            case 2: o->SetBoundingVolume(std::make_unique<OBBVolume>(r.size)); break;
-            case 3: o->SetBoundingVolume(std::make_unique<CapsuleVolume>(r.size.x, r.size.y)); break;
+            case VolumeKind::Sphere: o->SetBoundingVolume(std::make_unique<SphereVolume>(r.size.x)); break;
+            case VolumeKind::AABB: o->SetBoundingVolume(std::make_unique<AABBVolume>(r.size)); break;
+            case VolumeKind::OBB: o->SetBoundingVolume(std::make_unique<OBBVolume>(r.size)); break;
+            case VolumeKind::Capsule: o->SetBoundingVolume(std::make_unique<CapsuleVolume>(r.size.x, r.size.y)); break;
             default: break;
         }
         return o;
@@ -93,17 +81,17 @@ namespace WorldRaycastPropertySupport {
 
     inline Recipe RandomRecipe(std::mt19937& rng) {
         Recipe r;
-        r.kind = Chance(rng, 0.05f) ? 4 : UniformInt(rng, 0, 3);
+        r.kind = Chance(rng, 0.05f) ? VolumeKind::None : RandomScene::RandomKind(rng, RandomScene::kAnalyticKinds);
         r.position = RandomPoint(rng, 20.0f);
         r.orientation = RandomOrientation(rng);
         switch (r.kind) {
-            case 0: r.size = Vector3(Uniform(rng, 0.3f, 4.0f), 0, 0); break;
-            case 3: {
+            case VolumeKind::Sphere: r.size = Vector3(Uniform(rng, 0.3f, 4.0f), 0, 0); break;
+            case VolumeKind::Capsule: {
                 const float radius = Uniform(rng, 0.3f, 2.0f);
                 r.size = Vector3(radius + Uniform(rng, 0.0f, 3.0f), radius, 0);
                 break;
             }
-            default: r.size = Vector3(Uniform(rng, 0.3f, 4.0f), Uniform(rng, 0.3f, 4.0f), Uniform(rng, 0.3f, 4.0f));
+            default: r.size = RandomScene::RandomVector(rng, 0.3f, 4.0f);
         }
         return r;
     }
@@ -221,17 +209,17 @@ namespace WorldRaycastPropertySupport {
         } else if (o < 0.7f) {
             origin = w.centres[size_t(pick())] + RandomPoint(rng, 0.2f);
         } else {
-            origin = RandomUnit(rng) * Uniform(rng, 30.0f, 60.0f);
+            origin = RandomUnitVector(rng) * Uniform(rng, 30.0f, 60.0f);
         }
         Vector3 dir;
         const float d = Uniform(rng, 0.0f, 1.0f);
         if (d < 0.5f) {
             dir = (w.centres[size_t(pick())] + RandomPoint(rng, 1.0f)) - origin;
             if (dir.Length() < 1e-3f) {
-                dir = RandomUnit(rng);
+                dir = RandomUnitVector(rng);
             }
         } else if (d < 0.9f) {
-            dir = RandomUnit(rng);
+            dir = RandomUnitVector(rng);
         } else {
             dir = Vector3();
             dir[UniformInt(rng, 0, 2)] = Chance(rng, 0.5f) ? 1.0f : -1.0f;

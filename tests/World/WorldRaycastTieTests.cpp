@@ -51,8 +51,8 @@ namespace WorldRaycastTieTests {
         for (int trial = 0; trial < 50; ++trial) {
             GameWorld world;
             Recipe r = RandomRecipe(rng);
-            r.kind = UniformInt(rng, 0, 3);
-            if (r.kind == 3) {
+            r.kind = RandomScene::RandomKind(rng, RandomScene::kAnalyticKinds);
+            if (r.kind == VolumeKind::Capsule) {
                 r.size = Vector3(2.0f, 1.0f, 0.0f);
             } else {
                 r.size = Vector3(1.5f, 1.0f, 2.0f);
@@ -70,7 +70,7 @@ namespace WorldRaycastTieTests {
             for (GameObject* o : copies) {
                 lowest = std::min(lowest, o->GetWorldID());
             }
-            const Vector3 from = r.position + RandomUnit(rng) * 15.0f;
+            const Vector3 from = r.position + RandomUnitVector(rng) * 15.0f;
             const Ray ray(from, r.position - from);
             RayCollision hit;
             ASSERT_TRUE(world.RaycastClosest(ray, hit));
