@@ -1,5 +1,5 @@
 # The engine, one library per tier folder; arrows point one way (tools/check_layers.py checks it):
-#   Maths <- Collision <- World,   Maths <- Input <- World,   Maths <- Debug <- World.
+#   Maths <- Collision <- World,   Maths <- Input,   Maths <- Debug.
 # No GL, no assets, no script anywhere here: the renderer and the game depend on these, never the
 # reverse. Each library exports its own folder, so includes use the tutorial's short names
 # (#include "GameWorld.h").

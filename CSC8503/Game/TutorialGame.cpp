@@ -1,6 +1,7 @@
 #include "TutorialGame.h"
 
 #include "AABBVolume.h"
+#include "CameraControl.h"
 #include "CapsuleVolume.h"
 #include "CollisionDetection.h"
 #include "MeshVolume.h"
@@ -205,7 +206,7 @@ GameObject* TutorialGame::AddMeshToWorld(const std::string& name, const Vector3&
 void TutorialGame::UpdateGame(float dt, const InputState& input, const Vector2& screenSize) {
     ++frame;
     if (!inSelectionMode) {
-        world.GetMainCamera().UpdateCamera(dt, input.keyboard, input.mouse);
+        UpdateCamera(world.GetMainCamera(), input, dt);
     }
     UpdateKeys(input.keyboard);
     SelectObject(input, screenSize);

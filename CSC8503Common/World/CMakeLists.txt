@@ -4,7 +4,6 @@
 # World -> Query -> Objects.
 add_library(CSC8503World STATIC
     Camera.cpp
-    CameraControl.cpp
     CameraRays.cpp
     GameWorld.cpp
     ObjectRaycast.cpp
@@ -14,4 +13,4 @@ add_library(CSC8503World STATIC
 target_include_directories(CSC8503World PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/Objects)
 add_subdirectory(Query)
 find_package(Threads REQUIRED)  # GameWorld::RaycastClosestBatch (std::jthread)
-target_link_libraries(CSC8503World PUBLIC CSC8503Collision CSC8503Input CSC8503Debug Threads::Threads PRIVATE ncl_warnings)
+target_link_libraries(CSC8503World PUBLIC CSC8503Collision Threads::Threads PRIVATE ncl_warnings)

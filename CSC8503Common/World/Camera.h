@@ -2,11 +2,6 @@
 #include "Matrix4.h"
 #include "Vector3.h"
 
-namespace NCL {
-    class Keyboard;
-    class Mouse;
-}
-
 namespace NCL::CSC8503 {
     // A perspective camera stored as the values it is built from, as in the tutorial: position,
     // pitch (degrees about world X, positive looks up) and yaw (degrees about world Y, positive
@@ -21,12 +16,6 @@ namespace NCL::CSC8503 {
         Maths::Matrix4 BuildViewMatrix() const;
         // Matrix4::Perspective(nearPlane, farPlane, aspect, fov); aspect = width / height.
         Maths::Matrix4 BuildProjectionMatrix(float aspect) const;
-
-        // The tutorial's free-fly controls for one frame: mouse motion turns (pitch -= dy, yaw -=
-        // dx, in degrees of relative motion; pitch clamped to [-90, 90], yaw wrapped into
-        // [0, 360)); W/S move along the yawed forward axis, A/D sideways, SHIFT up and SPACE down
-        // (the tutorial's bindings), at 100 units per second.
-        void UpdateCamera(float dt, const Keyboard& keyboard, const Mouse& mouse);
 
         const Maths::Vector3& GetPosition() const { return position; }
         float GetPitch() const { return pitch; }
