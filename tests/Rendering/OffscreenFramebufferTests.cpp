@@ -18,9 +18,9 @@
 #include "OffscreenFramebuffer.h"
 #include "RenderingTestSupport.h"
 
-using namespace NCL::Rendering;
-
 namespace OffscreenFramebufferTests {
+    using namespace NCL::Rendering;
+
     constexpr int kWidth = 64;
     constexpr int kHeight = 32;
 
@@ -152,103 +152,103 @@ void main() { fragColour = vec4(vertexColour, 1.0); }
         where += ", " + std::to_string(differing) + " pixels differ";
         return differing == 0;
     }
-}
 
-class FramebufferOnEachBackend : public testing::TestWithParam<const char*> {};
+    class FramebufferOnEachBackend : public testing::TestWithParam<const char*> {};
 
-TEST_P(FramebufferOnEachBackend, ReferenceSceneHasTopLeftOriginAndWorkingDepth) {
-    NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
-    OffscreenFramebufferTests::ExpectReferenceColours(OffscreenFramebufferTests::Render(*context, 1));
-}
-
-TEST_P(FramebufferOnEachBackend, FourTimesMultisampledSceneResolvesToTheSameInterior) {
-    NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
-    const Image multisampled = OffscreenFramebufferTests::Render(*context, 4);
-    OffscreenFramebufferTests::ExpectReferenceColours(multisampled);
-    const Image single = OffscreenFramebufferTests::Render(*context, 1);
-    EXPECT_NE(multisampled.rgba, single.rgba) << "the triangle's diagonal edge should be antialiased";
-}
-
-TEST_P(FramebufferOnEachBackend, SameSceneTwiceGivesIdenticalPixels) {
-    NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
-    const Image first = OffscreenFramebufferTests::Render(*context, 4);
-    const Image second = OffscreenFramebufferTests::Render(*context, 4);
-    EXPECT_EQ(first.rgba, second.rgba);
-}
-
-TEST_P(FramebufferOnEachBackend, TooManySamplesIsAnErrorNamingTheLimit) {
-    NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
-    OffscreenFramebuffer target(context->GL());
-    const Status status = target.Create(16, 16, 1000);
-    ASSERT_FALSE(status.IsOk());
-    EXPECT_NE(status.Message().find("GL_MAX_SAMPLES"), std::string::npos) << status.Message();
-}
-
-TEST_P(FramebufferOnEachBackend, ZeroSizeIsAnErrorAndReadBeforeCreateToo) {
-    NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
-    OffscreenFramebuffer target(context->GL());
-    EXPECT_FALSE(target.Create(0, 16).IsOk());
-    Image image;
-    EXPECT_FALSE(target.Read(image).IsOk());
-}
-
-INSTANTIATE_TEST_SUITE_P(Backends, FramebufferOnEachBackend, testing::ValuesIn(RenderingTestSupport::kConcreteBackends),
-                         [](const testing::TestParamInfo<const char*>& info) {
-                             std::string n = info.param;
-                             std::erase(n, '-');
-                             return n;
-                         });
-
-TEST(FramebufferAcrossBackends, EveryWorkingBackendGivesIdenticalPixels) {
-    struct Rendered {
-        std::string backend;
-        std::string renderer;
-        Image single;
-        Image multisampled;
-    };
-    std::vector<Rendered> results;
-    std::string unavailable;
-    for (const char* name : RenderingTestSupport::kConcreteBackends) {
-        std::string why;
-        auto context = RenderingTestSupport::TryCreate(name, why);
-        if (!context) {
-            if (RenderingTestSupport::BackendRequired(name)) {
-                ADD_FAILURE() << "required backend " << name << " failed: " << why;
-            }
-            unavailable += std::string(" ") + name;
-            continue;
-        }
-        results.push_back({name, context->Info().renderer, OffscreenFramebufferTests::Render(*context, 1),
-                           OffscreenFramebufferTests::Render(*context, 4)});
+    TEST_P(FramebufferOnEachBackend, ReferenceSceneHasTopLeftOriginAndWorkingDepth) {
+        NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
+        OffscreenFramebufferTests::ExpectReferenceColours(OffscreenFramebufferTests::Render(*context, 1));
     }
-    if (results.size() < 2) {
-        GTEST_SKIP() << "fewer than two backends work here; unavailable:" << unavailable;
+
+    TEST_P(FramebufferOnEachBackend, FourTimesMultisampledSceneResolvesToTheSameInterior) {
+        NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
+        const Image multisampled = OffscreenFramebufferTests::Render(*context, 4);
+        OffscreenFramebufferTests::ExpectReferenceColours(multisampled);
+        const Image single = OffscreenFramebufferTests::Render(*context, 1);
+        EXPECT_NE(multisampled.rgba, single.rgba) << "the triangle's diagonal edge should be antialiased";
     }
-    // Pixels are compared only between backends on the same driver (GL_RENDERER): different drivers
-    // may rasterise differently. When no two backends share a driver nothing is compared, and the
-    // test says so as a skip (CI fails on it unless tests/skip-allowlist.txt lists it).
-    int compared = 0;
-    std::string notCompared;
-    for (size_t i = 0; i < results.size(); ++i) {
-        for (size_t j = i + 1; j < results.size(); ++j) {
-            if (results[i].renderer != results[j].renderer) {
-                notCompared += " " + results[i].backend + " (" + results[i].renderer + ") vs " + results[j].backend +
-                               " (" + results[j].renderer + ");";
+
+    TEST_P(FramebufferOnEachBackend, SameSceneTwiceGivesIdenticalPixels) {
+        NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
+        const Image first = OffscreenFramebufferTests::Render(*context, 4);
+        const Image second = OffscreenFramebufferTests::Render(*context, 4);
+        EXPECT_EQ(first.rgba, second.rgba);
+    }
+
+    TEST_P(FramebufferOnEachBackend, TooManySamplesIsAnErrorNamingTheLimit) {
+        NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
+        OffscreenFramebuffer target(context->GL());
+        const Status status = target.Create(16, 16, 1000);
+        ASSERT_FALSE(status.IsOk());
+        EXPECT_NE(status.Message().find("GL_MAX_SAMPLES"), std::string::npos) << status.Message();
+    }
+
+    TEST_P(FramebufferOnEachBackend, ZeroSizeIsAnErrorAndReadBeforeCreateToo) {
+        NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
+        OffscreenFramebuffer target(context->GL());
+        EXPECT_FALSE(target.Create(0, 16).IsOk());
+        Image image;
+        EXPECT_FALSE(target.Read(image).IsOk());
+    }
+
+    INSTANTIATE_TEST_SUITE_P(Backends, FramebufferOnEachBackend, testing::ValuesIn(RenderingTestSupport::kConcreteBackends),
+                             [](const testing::TestParamInfo<const char*>& info) {
+                                 std::string n = info.param;
+                                 std::erase(n, '-');
+                                 return n;
+                             });
+
+    TEST(FramebufferAcrossBackends, EveryWorkingBackendGivesIdenticalPixels) {
+        struct Rendered {
+            std::string backend;
+            std::string renderer;
+            Image single;
+            Image multisampled;
+        };
+        std::vector<Rendered> results;
+        std::string unavailable;
+        for (const char* name : RenderingTestSupport::kConcreteBackends) {
+            std::string why;
+            auto context = RenderingTestSupport::TryCreate(name, why);
+            if (!context) {
+                if (RenderingTestSupport::BackendRequired(name)) {
+                    ADD_FAILURE() << "required backend " << name << " failed: " << why;
+                }
+                unavailable += std::string(" ") + name;
                 continue;
             }
-            ++compared;
-            std::string where;
-            EXPECT_TRUE(OffscreenFramebufferTests::SameImage(results[i].single, results[j].single, where))
-                << results[i].backend << " vs " << results[j].backend << ": " << where;
-            EXPECT_TRUE(OffscreenFramebufferTests::SameImage(results[i].multisampled, results[j].multisampled, where))
-                << results[i].backend << " vs " << results[j].backend << " (4x MSAA): " << where;
+            results.push_back({name, context->Info().renderer, OffscreenFramebufferTests::Render(*context, 1),
+                               OffscreenFramebufferTests::Render(*context, 4)});
         }
+        if (results.size() < 2) {
+            GTEST_SKIP() << "fewer than two backends work here; unavailable:" << unavailable;
+        }
+        // Pixels are compared only between backends on the same driver (GL_RENDERER): different drivers
+        // may rasterise differently. When no two backends share a driver nothing is compared, and the
+        // test says so as a skip (CI fails on it unless tests/skip-allowlist.txt lists it).
+        int compared = 0;
+        std::string notCompared;
+        for (size_t i = 0; i < results.size(); ++i) {
+            for (size_t j = i + 1; j < results.size(); ++j) {
+                if (results[i].renderer != results[j].renderer) {
+                    notCompared += " " + results[i].backend + " (" + results[i].renderer + ") vs " + results[j].backend +
+                                   " (" + results[j].renderer + ");";
+                    continue;
+                }
+                ++compared;
+                std::string where;
+                EXPECT_TRUE(OffscreenFramebufferTests::SameImage(results[i].single, results[j].single, where))
+                    << results[i].backend << " vs " << results[j].backend << ": " << where;
+                EXPECT_TRUE(OffscreenFramebufferTests::SameImage(results[i].multisampled, results[j].multisampled, where))
+                    << results[i].backend << " vs " << results[j].backend << " (4x MSAA): " << where;
+            }
+        }
+        if (!notCompared.empty()) {
+            std::printf("different drivers, not compared:%s\n", notCompared.c_str());
+        }
+        if (compared == 0) {
+            GTEST_SKIP() << "no two working backends share a driver, nothing compared:" << notCompared;
+        }
+        RecordProperty("compared_pairs", compared);
     }
-    if (!notCompared.empty()) {
-        std::printf("different drivers, not compared:%s\n", notCompared.c_str());
-    }
-    if (compared == 0) {
-        GTEST_SKIP() << "no two working backends share a driver, nothing compared:" << notCompared;
-    }
-    RecordProperty("compared_pairs", compared);
-}
+}  // namespace OffscreenFramebufferTests

@@ -10,10 +10,11 @@
 #include <string>
 
 #ifdef NCL_DEMO_EXE
-using namespace NCL::Rendering;
 namespace fs = std::filesystem;
 
 namespace VideoDemoTests {
+    using namespace NCL::Rendering;
+
     // The frames of report-run.txt (ScriptRunner.h's rules): `wait 1` is frame 0 (01-scene.png);
     // `tap Q` frame 1; the first click frame 2 (02-cube-selected.png); the second click needs the
     // button up first, frame 3, and is down in frame 4 (03-sphere-selected.png); `wait 3` frames
@@ -75,5 +76,5 @@ namespace VideoDemoTests {
         EXPECT_NEAR(d.fps, 24.0, 0.01);
         EXPECT_EQ(static_cast<int>(d.frames.size()), RunFrames);
     }
-}
-#endif
+    #endif
+}  // namespace VideoDemoTests

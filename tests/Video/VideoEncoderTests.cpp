@@ -8,10 +8,11 @@
 #include <filesystem>
 #include <unistd.h>
 
-using namespace NCL::Rendering;
 namespace fs = std::filesystem;
 
 namespace VideoEncoderTests {
+    using namespace NCL::Rendering;
+
     // A frame with a gradient and a square that moves with the frame number: smooth areas and
     // edges, as a rendered scene has.
     Image Frame(int width, int height, int n) {
@@ -147,4 +148,4 @@ namespace VideoEncoderTests {
         EXPECT_NE(CheckVideoSize(mp4, 641, 360).find("even width and height"), std::string::npos);
         EXPECT_EQ(CheckVideoSize(*VideoFormatFor("a.gif"), 641, 361), "");
     }
-}
+}  // namespace VideoEncoderTests

@@ -45,9 +45,7 @@ namespace {
     }
 }
 
-using namespace RaycastBench;
-
-std::optional<Options> RaycastBench::ParseOptions(int argc, char** argv) {
+std::optional<RaycastBench::Options> RaycastBench::ParseOptions(int argc, char** argv) {
         Options o;
         for (int i = 0; i < argc; ++i) {
             if (i) {

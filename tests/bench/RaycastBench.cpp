@@ -23,13 +23,13 @@
 #include <utility>
 #include <vector>
 
-using namespace RaycastBench;
 using NCL::CSC8503::ActiveRayQueryPath;
 using NCL::CSC8503::RayQueryPath;
 using NCL::CSC8503::RayQueryPathAvailable;
 using NCL::CSC8503::RayQueryPathName;
 using NCL::CSC8503::SetRayQueryPath;
 
+namespace RaycastBench {
 namespace {
     // Ray counts by engine and scene size: every ray, except for the exhaustive loop (small scenes
     // only, a prefix of the incoherent rays and every k-th camera row) and Bullet at 1M.
@@ -114,8 +114,10 @@ namespace {
         Slot slots[EngineCount];
     };
 }
+}  // namespace RaycastBench
 
 int main(int argc, char** argv) {
+    using namespace RaycastBench;
     InstallBulletAllocator();  // before Bullet allocates anything
     const std::optional<Options> parsed = ParseOptions(argc, argv);
     if (!parsed) {

@@ -14,11 +14,11 @@
 #include "OBBVolume.h"
 #include "SphereVolume.h"
 
-using namespace NCL;
-using namespace NCL::CSC8503;
-using namespace NCL::Maths;
-
 namespace ExtremeObjectsTests {
+    using namespace NCL;
+    using namespace NCL::CSC8503;
+    using namespace NCL::Maths;
+
     constexpr float Far = 1e7f;   // float spacing at 1e7 is 1: positions below are exact integers
     constexpr float DistanceTolerance = 1.0f;   // one ulp of a coordinate at 1e7
 
@@ -56,72 +56,68 @@ namespace ExtremeObjectsTests {
             return static_cast<const GameObject*>(hit.node);
         }
     };
-}
 
-using ExtremeObjectsTests::DistanceTolerance;
-using ExtremeObjectsTests::Far;
-using ExtremeObjectsTests::Scene;
-
-TEST(ExtremeObjects, At1e7_HitAtTheRightDistance) {
-    Scene s;
-    RayCollision hit;
-    EXPECT_EQ(s.CastAt(Far, hit), s.cube);
-    EXPECT_NEAR(hit.rayDistance, 36.0f, DistanceTolerance);
-    EXPECT_NEAR(hit.collidedAt.z, Far + 4, DistanceTolerance);
-    EXPECT_NEAR(hit.normal.z, 1.0f, 1e-5f);
-}
-
-TEST(ExtremeObjects, ZeroScale_HitAsItsVolume) {
-    Scene s;
-    RayCollision hit;
-    EXPECT_EQ(s.CastAt(Far - 12, hit), s.zeroScale);
-    EXPECT_NEAR(hit.rayDistance, 37.0f, DistanceTolerance);
-}
-
-TEST(ExtremeObjects, NegativeScale_HitAsItsVolumeWithOutwardNormal) {
-    Scene s;
-    RayCollision hit;
-    EXPECT_EQ(s.CastAt(Far + 12, hit), s.negativeScale);
-    EXPECT_NEAR(hit.rayDistance, 37.0f, DistanceTolerance);
-    EXPECT_NEAR(hit.normal.z, 1.0f, 1e-5f);
-}
-
-TEST(ExtremeObjects, MouseRayAt1e7_PicksTheCubeAtTheCentre) {
-    Scene s;
-    const Vector2 screen(GameRenderTestSupport::Width, GameRenderTestSupport::Height);
-    const Ray ray = CollisionDetection::BuildRayFromMouse(s.world.GetMainCamera(), screen * 0.5f, screen);
-    ASSERT_TRUE(ray.IsValid());
-    RayCollision hit;
-    ASSERT_TRUE(s.world.RaycastClosest(ray, hit));
-    EXPECT_EQ(hit.node, s.cube);
-    EXPECT_NEAR(hit.rayDistance, 36.0f - s.world.GetMainCamera().GetNearPlane(), DistanceTolerance);
-}
-
-TEST(ExtremeObjects, DrawnWithoutErrors_AndThePickMapShowsWhatRaysHit) {
-    NCL_GAME_RENDERER_OR_SKIP(ctx, renderer);
-    Scene s;
-    ASSERT_TRUE(renderer->Render(s.world).IsOk());
-    NCL::Rendering::Image picture;
-    ASSERT_TRUE(renderer->ReadPixels(picture).IsOk());
-    NCL::Rendering::Image pick;
-    ASSERT_TRUE(renderer->RenderPickMap(s.world, pick).IsOk());
-    std::set<int> seen;
-    for (int y = 0; y < pick.height; ++y) {
-        for (int x = 0; x < pick.width; ++x) {
-            seen.insert(NCL::CSC8503::GameTechRenderer::PickIDAt(pick, x, y));
-        }
+    TEST(ExtremeObjects, At1e7_HitAtTheRightDistance) {
+        Scene s;
+        RayCollision hit;
+        EXPECT_EQ(s.CastAt(Far, hit), s.cube);
+        EXPECT_NEAR(hit.rayDistance, 36.0f, DistanceTolerance);
+        EXPECT_NEAR(hit.collidedAt.z, Far + 4, DistanceTolerance);
+        EXPECT_NEAR(hit.normal.z, 1.0f, 1e-5f);
     }
-    EXPECT_TRUE(seen.count(s.cube->GetWorldID()));
-    EXPECT_TRUE(seen.count(s.zeroScale->GetWorldID()));
-    EXPECT_TRUE(seen.count(s.negativeScale->GetWorldID()));
-    EXPECT_EQ(NCL::CSC8503::GameTechRenderer::PickIDAt(pick, pick.width / 2, pick.height / 2), s.cube->GetWorldID());
-}
 
-TEST(ExtremeObjects, CameraAtOriginLookingAt1e7_DrawsWithoutErrors) {
-    NCL_GAME_RENDERER_OR_SKIP(ctx, renderer);
-    Scene s;
-    s.world.GetMainCamera().SetPosition(Vector3(0, 0, 0)).SetFarPlane(3e7f).SetYaw(315);
-    EXPECT_TRUE(renderer->Render(s.world).IsOk());
-    NCL::Rendering::Image pick;
-    EXPECT_TRUE(renderer->RenderPickMap(s.world, pick).IsOk());
-}
+    TEST(ExtremeObjects, ZeroScale_HitAsItsVolume) {
+        Scene s;
+        RayCollision hit;
+        EXPECT_EQ(s.CastAt(Far - 12, hit), s.zeroScale);
+        EXPECT_NEAR(hit.rayDistance, 37.0f, DistanceTolerance);
+    }
+
+    TEST(ExtremeObjects, NegativeScale_HitAsItsVolumeWithOutwardNormal) {
+        Scene s;
+        RayCollision hit;
+        EXPECT_EQ(s.CastAt(Far + 12, hit), s.negativeScale);
+        EXPECT_NEAR(hit.rayDistance, 37.0f, DistanceTolerance);
+        EXPECT_NEAR(hit.normal.z, 1.0f, 1e-5f);
+    }
+
+    TEST(ExtremeObjects, MouseRayAt1e7_PicksTheCubeAtTheCentre) {
+        Scene s;
+        const Vector2 screen(GameRenderTestSupport::Width, GameRenderTestSupport::Height);
+        const Ray ray = CollisionDetection::BuildRayFromMouse(s.world.GetMainCamera(), screen * 0.5f, screen);
+        ASSERT_TRUE(ray.IsValid());
+        RayCollision hit;
+        ASSERT_TRUE(s.world.RaycastClosest(ray, hit));
+        EXPECT_EQ(hit.node, s.cube);
+        EXPECT_NEAR(hit.rayDistance, 36.0f - s.world.GetMainCamera().GetNearPlane(), DistanceTolerance);
+    }
+
+    TEST(ExtremeObjects, DrawnWithoutErrors_AndThePickMapShowsWhatRaysHit) {
+        NCL_GAME_RENDERER_OR_SKIP(ctx, renderer);
+        Scene s;
+        ASSERT_TRUE(renderer->Render(s.world).IsOk());
+        NCL::Rendering::Image picture;
+        ASSERT_TRUE(renderer->ReadPixels(picture).IsOk());
+        NCL::Rendering::Image pick;
+        ASSERT_TRUE(renderer->RenderPickMap(s.world, pick).IsOk());
+        std::set<int> seen;
+        for (int y = 0; y < pick.height; ++y) {
+            for (int x = 0; x < pick.width; ++x) {
+                seen.insert(NCL::CSC8503::GameTechRenderer::PickIDAt(pick, x, y));
+            }
+        }
+        EXPECT_TRUE(seen.count(s.cube->GetWorldID()));
+        EXPECT_TRUE(seen.count(s.zeroScale->GetWorldID()));
+        EXPECT_TRUE(seen.count(s.negativeScale->GetWorldID()));
+        EXPECT_EQ(NCL::CSC8503::GameTechRenderer::PickIDAt(pick, pick.width / 2, pick.height / 2), s.cube->GetWorldID());
+    }
+
+    TEST(ExtremeObjects, CameraAtOriginLookingAt1e7_DrawsWithoutErrors) {
+        NCL_GAME_RENDERER_OR_SKIP(ctx, renderer);
+        Scene s;
+        s.world.GetMainCamera().SetPosition(Vector3(0, 0, 0)).SetFarPlane(3e7f).SetYaw(315);
+        EXPECT_TRUE(renderer->Render(s.world).IsOk());
+        NCL::Rendering::Image pick;
+        EXPECT_TRUE(renderer->RenderPickMap(s.world, pick).IsOk());
+    }
+}  // namespace ExtremeObjectsTests

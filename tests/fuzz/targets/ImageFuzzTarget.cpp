@@ -2,9 +2,8 @@
 
 #include "ImageReader.h"
 
-using namespace NCL::Rendering;
-
 int NCL::Fuzz::ImageTarget(const std::uint8_t* data, std::size_t size) {
+    using namespace NCL::Rendering;
     Image image;
     if (!DecodeImage(data, size, image)) {
         if (image.width != 0 || image.height != 0 || !image.rgba.empty()) {

@@ -13,11 +13,11 @@
 #include <memory>
 #include <string>
 
-using namespace NCL;
-using namespace NCL::CSC8503;
-using namespace NCL::Maths;
+namespace JsonFuzzTarget {
+    using namespace NCL;
+    using namespace NCL::CSC8503;
+    using namespace NCL::Maths;
 
-namespace {
     // Reads the fuzz input as a stream of values; past the end, everything reads as zero.
     struct Bytes {
         const std::uint8_t* data;
@@ -58,9 +58,10 @@ namespace {
         }
         return 0;
     }
-}
+}  // namespace JsonFuzzTarget
 
 int NCL::Fuzz::JsonTarget(const std::uint8_t* data, std::size_t size) {
+    using namespace JsonFuzzTarget;
     Bytes in{data, size};
     GameWorld world;
     world.GetMainCamera().SetPosition(in.V3()).SetPitch(in.F32()).SetYaw(in.F32());

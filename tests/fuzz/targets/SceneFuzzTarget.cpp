@@ -10,11 +10,11 @@
 #include <string_view>
 #include <unordered_set>
 
-using namespace NCL;
-using namespace NCL::CSC8503;
-using namespace NCL::Maths;
+namespace SceneFuzzTarget {
+    using namespace NCL;
+    using namespace NCL::CSC8503;
+    using namespace NCL::Maths;
 
-namespace {
     bool Finite(const Vector3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
     // What every loaded scene must hold, whatever the text was.
@@ -42,9 +42,10 @@ namespace {
         }
         return nullptr;
     }
-}
+}  // namespace SceneFuzzTarget
 
 int NCL::Fuzz::SceneTarget(const std::uint8_t* data, std::size_t size) {
+    using namespace SceneFuzzTarget;
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     // OBJ paths resolve under a folder that does not exist: the loader's file errors, not the
     // fuzzer's file system.

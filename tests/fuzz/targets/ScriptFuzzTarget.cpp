@@ -5,10 +5,9 @@
 
 #include <string_view>
 
-using namespace NCL::CSC8503;
-using namespace NCL::Maths;
-
 int NCL::Fuzz::ScriptTarget(const std::uint8_t* data, std::size_t size) {
+    using namespace NCL::CSC8503;
+    using namespace NCL::Maths;
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     ScriptParseResult parsed = ParseScript(text, "fuzz.txt");
     if (!parsed.Ok()) {
@@ -29,7 +28,7 @@ int NCL::Fuzz::ScriptTarget(const std::uint8_t* data, std::size_t size) {
     ScriptFrame frame;
     std::int64_t run = 0;
     while (run < MaxRunFrames && runner.NextFrame(input, frame)) {
-        if (frame.index != run || frame.after.size() > runner.GetScript().commands.size()) {
+        if (runner.FramesRun() != run + 1 || frame.after.size() > runner.GetScript().commands.size()) {
             return Fail("a frame index or its after-list is wrong");
         }
         ++run;
