@@ -12,7 +12,7 @@
 
 namespace RaycastBench {
     using namespace NCL::CSC8503;
-using namespace NCL::Maths;
+    using namespace NCL::Maths;
     using NCL::CSC8503::RayCollision;
 
     namespace {
