@@ -11,13 +11,12 @@
 
 #include <atomic>
 #include <cerrno>
-#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
 namespace NCL::Rendering {
     namespace {
-        std::atomic<unsigned> temporaryCounter{0};
         std::atomic<bool> openat2Wanted{true};
 
         std::string Reason(int error) { return std::strerror(error); }
@@ -115,28 +114,6 @@ namespace NCL::Rendering {
                 if (fd.fd >= 0) RemoveStale(fd.fd, depth + 1, removed);
             }
         }
-    }
-
-    std::string TemporaryName(pid_t pid, unsigned counter) {
-        char text[32];
-        std::snprintf(text, sizeof text, ".ncl-%08x-%08x.tmp", static_cast<unsigned>(pid), counter);
-        return text;
-    }
-
-    bool IsTemporaryName(std::string_view name, pid_t* pid) {
-        if (name.size() != 26 || !name.starts_with(".ncl-") || name[13] != '-' || !name.ends_with(".tmp")) {
-            return false;
-        }
-        unsigned value = 0;
-        for (std::size_t i = 5; i < 22; ++i) {
-            if (i == 13) continue;
-            const char c = name[i];
-            const bool hex = (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
-            if (!hex) return false;
-            if (i < 13) value = value * 16 + static_cast<unsigned>(c <= '9' ? c - '0' : c - 'a' + 10);
-        }
-        if (pid) *pid = static_cast<pid_t>(value);
-        return true;
     }
 
     std::string CheckNameLimits(std::string_view name, long nameMax, long pathMax, std::size_t folderPathBytes) {
@@ -401,26 +378,7 @@ namespace NCL::Rendering {
             (S_ISCHR(before.st_mode) || S_ISBLK(before.st_mode) || S_ISSOCK(before.st_mode))) {
             return Status::Error(shown + ": exists and is a device or socket; not replaced");
         }
-        std::string temporary;
-        Fd fd;
-        for (int attempt = 0; attempt < 100 && fd.fd < 0; ++attempt) {
-            temporary = TemporaryName(::getpid(), temporaryCounter.fetch_add(1));
-            fd.fd = ::openat(parent.fd, temporary.c_str(),
-                             O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC | (append ? O_APPEND : 0), 0666);
-            if (fd.fd < 0 && errno != EEXIST) {
-                return failed(Status::Error(shown + ": cannot create temporary file: " + Reason(errno)));
-            }
-        }
-        if (fd.fd < 0) {
-            return Status::Error(shown + ": cannot create temporary file: " + Reason(EEXIST));
-        }
-        out.folder = this;
-        out.parentFd = parent.Release();
-        out.fd = fd.Release();
-        out.temporary = std::move(temporary);
-        out.leaf = std::move(leaf);
-        out.shown = shown;
-        return Status::Ok();
+        return out.Begin(parent.Release(), leaf, shown, append, [this] { return CheckStillThere(); });
     }
 
     Status OutputFolder::Replace(std::string_view name, const void* data, std::size_t size, int* streamFd) {

@@ -6,8 +6,8 @@
 //     the kernel has it (Linux 5.6+), else one component at a time with O_NOFOLLOW. A name that
 //     passes through a symbolic link is an error naming that component. (The folder's own path,
 //     as the user gave it, is resolved normally: `--out` may itself be a link to a folder.)
-//   - Every file appears by atomic replacement of its name: a new file under a short temporary
-//     name (TemporaryName, O_EXCL), written, fsync'd, renamed over the name. Whatever sat at the
+//   - Every file appears by atomic replacement of its name, through a PendingFile (a new file
+//     under a short temporary name, written, fsync'd, renamed over the name). Whatever sat at the
 //     name before (a file, a symbolic or hard link, a FIFO) is replaced and what it pointed to is
 //     never opened; a folder, a device or a socket at the name is refused.
 //   - Before each write the folder is checked to be still where it was (not removed: link count
@@ -99,12 +99,6 @@ namespace NCL::Rendering {
         long pathMax = 4096;
         int lockFd = -1;
     };
-
-    // ".ncl-PPPPPPPP-NNNNNNNN.tmp": 8 hex digits of the PID and 8 of a per-process counter, 26
-    // bytes whatever the file is called, so every name the script parser accepts can be written.
-    std::string TemporaryName(pid_t pid, unsigned counter);
-    // True when `name` has exactly that form; `pid` gets its PID.
-    bool IsTemporaryName(std::string_view name, pid_t* pid = nullptr);
 
     // "" when `name` fits a folder whose path is `folderPathBytes` long (absolute) with these
     // limits, else why: "has a component of N bytes; this folder allows NAME_MAX (M)" or "makes a

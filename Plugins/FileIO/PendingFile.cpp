@@ -1,16 +1,18 @@
 #include "PendingFile.h"
 
-#include "OutputFolder.h"
-
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
-#include <fcntl.h>
 
 namespace NCL::Rendering {
     namespace {
+        std::atomic<unsigned> temporaryCounter{0};
+
         std::string Reason(int error) { return std::strerror(error); }
 
         int WriteAll(int fd, const unsigned char* data, std::size_t size) {
@@ -34,15 +36,71 @@ namespace NCL::Rendering {
         }
     }
 
+    std::string TemporaryName(pid_t pid, unsigned counter) {
+        char text[32];
+        std::snprintf(text, sizeof text, ".ncl-%08x-%08x.tmp", static_cast<unsigned>(pid), counter);
+        return text;
+    }
+
+    bool IsTemporaryName(std::string_view name, pid_t* pid) {
+        if (name.size() != 26 || !name.starts_with(".ncl-") || name[13] != '-' || !name.ends_with(".tmp")) {
+            return false;
+        }
+        unsigned value = 0;
+        for (std::size_t i = 5; i < 22; ++i) {
+            if (i == 13) continue;
+            const char c = name[i];
+            const bool hex = (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+            if (!hex) return false;
+            if (i < 13) value = value * 16 + static_cast<unsigned>(c <= '9' ? c - '0' : c - 'a' + 10);
+        }
+        if (pid) *pid = static_cast<pid_t>(value);
+        return true;
+    }
+
     PendingFile::~PendingFile() { Discard(); }
 
     void PendingFile::Discard() {
         if (fd >= 0) ::close(fd);
         if (parentFd >= 0) {
-            ::unlinkat(parentFd, temporary.c_str(), 0);
+            if (!temporary.empty()) ::unlinkat(parentFd, temporary.c_str(), 0);
             ::close(parentFd);
         }
         fd = parentFd = -1;
+        temporary.clear();
+    }
+
+    Status PendingFile::Failed(const std::string& what) {
+        Status failed = Status::Error(shown + ": " + what);
+        if (folderCheck) {
+            if (Status there = folderCheck(); !there) {
+                failed = Status::Error(shown + ": not written: " + there.Message());
+            }
+        }
+        Discard();
+        return failed;
+    }
+
+    Status PendingFile::Begin(int folderFd, std::string_view name, std::string shownName, bool append,
+                              FolderCheck check) {
+        Discard();
+        parentFd = folderFd;
+        leaf = std::string(name);
+        shown = std::move(shownName);
+        folderCheck = std::move(check);
+        for (int attempt = 0; attempt < 100; ++attempt) {
+            std::string candidate = TemporaryName(::getpid(), temporaryCounter.fetch_add(1));
+            fd = ::openat(parentFd, candidate.c_str(),
+                          O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC | (append ? O_APPEND : 0), 0666);
+            if (fd >= 0) {
+                temporary = std::move(candidate);
+                return Status::Ok();
+            }
+            if (errno != EEXIST) {
+                return Failed("cannot create temporary file: " + Reason(errno));
+            }
+        }
+        return Failed("cannot create temporary file: " + Reason(EEXIST));
     }
 
     Status PendingFile::Write(const void* data, std::size_t size) {
@@ -68,35 +126,25 @@ namespace NCL::Rendering {
         if (fd < 0 || parentFd < 0) {
             return Status::Error(shown + ": not open");
         }
-        // A folder removed or moved during the run makes a step fail (the rename with ENOENT);
-        // that is then what the error says.
-        auto fail = [&](const std::string& what) {
-            Status failed = Status::Error(shown + ": " + what);
-            if (folder) {
-                if (Status there = folder->CheckStillThere(); !there) {
-                    failed = Status::Error(shown + ": not written: " + there.Message());
-                }
-            }
-            Discard();
-            return failed;
-        };
         if (!streamFd) {
             if (::fsync(fd) != 0) {
-                return fail("fsync failed: " + Reason(errno));
+                return Failed("fsync failed: " + Reason(errno));
             }
             const int closed = ::close(fd);
             fd = -1;
             if (closed != 0) {
-                return fail("close failed: " + Reason(errno));
+                return Failed("close failed: " + Reason(errno));
             }
         }
         struct stat existing {};
         if (::fstatat(parentFd, leaf.c_str(), &existing, AT_SYMLINK_NOFOLLOW) == 0 && S_ISDIR(existing.st_mode)) {
-            return fail("is a folder; not replaced");
+            return Failed("is a folder; not replaced");
         }
+        // A folder removed or moved during the run makes this fail with ENOENT; Failed then says so.
         if (::renameat(parentFd, temporary.c_str(), parentFd, leaf.c_str()) != 0) {
-            return fail("rename failed: " + Reason(errno));
+            return Failed("rename failed: " + Reason(errno));
         }
+        temporary.clear();
         ::fsync(parentFd);  // durability of the rename; the file is complete either way
         ::close(parentFd);
         parentFd = -1;

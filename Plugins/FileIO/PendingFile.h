@@ -1,34 +1,48 @@
 #pragma once
+// The one way this project writes a file so that it appears whole or not at all: a PendingFile.
+// OutputFolder (every file of a run), WriteFileAtomically (AtomicFile.h) and the video encoder all
+// write through it.
+#include <sys/types.h>
+
 #include <cstddef>
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "Status.h"
 
 namespace NCL::Rendering {
-    class OutputFolder;
-
-    // A file being written into an OutputFolder under a temporary name (OutputFolder::BeginFile):
-    // nothing appears at its name until Commit, and a file never committed (an error, an early
-    // return, a run stopped part-way) is removed when the object goes. For outputs written over
-    // a whole run, such as a video, that must appear whole or not at all.
+    // A file being written under a temporary name (TemporaryName, O_EXCL, mode 0666 less the
+    // umask) in the folder that will hold it: nothing appears at its name until Commit, which
+    // fsyncs it and renames it over the name, and a file never committed (an error, an early
+    // return, a run stopped part-way) is removed when the object goes.
     class PendingFile {
     public:
+        // Asked after a step fails whether the folder went away; a failed status replaces the
+        // step's reason ("<shown>: not written: <its message>").
+        using FolderCheck = std::function<Status()>;
+
         PendingFile() = default;
         ~PendingFile();
         PendingFile(const PendingFile&) = delete;
         PendingFile& operator=(const PendingFile&) = delete;
 
+        // Creates the temporary in the folder open as `folderFd`, to be renamed to `leaf` (one
+        // path component) there. Takes `folderFd` in every case: it is closed on failure, on
+        // Commit and on Discard. `shown` names the file in messages ("<shown>: cannot create
+        // temporary file: <reason>"); `append` opens it O_APPEND. Discards what was begun before.
+        Status Begin(int folderFd, std::string_view leaf, std::string shown, bool append = false,
+                     FolderCheck folderCheck = {});
+
         bool IsOpen() const { return fd >= 0; }
         // The temporary file's descriptor, for writers that need one (seek, fstat); the object
         // keeps it and closes it on Commit or Discard.
         int Descriptor() const { return fd; }
-        // "<folder>/<name>", as messages print it.
+        // The name as messages print it.
         const std::string& Shown() const { return shown; }
         // Writes all of `size` bytes; on failure removes the temporary ("<shown>: write failed: ...").
         Status Write(const void* data, std::size_t size);
         // fsyncs, closes and renames the temporary over the name (a folder at the name is refused).
-        // When a step fails because the output folder went away, the error says so, as
-        // OutputFolder::CheckStillThere words it.
         Status Commit();
         // Renames now and hands the open descriptor to the caller (a log appended to as it runs).
         Status CommitKeepingOpen(int& streamFd);
@@ -36,14 +50,20 @@ namespace NCL::Rendering {
         void Discard();
 
     private:
-        friend class OutputFolder;
         Status Publish(int* streamFd);
+        Status Failed(const std::string& what);
 
-        const OutputFolder* folder = nullptr;  // the folder that began it (it outlives the file, and is never copied or moved)
+        FolderCheck folderCheck;
         int parentFd = -1;      // the folder holding the name
         int fd = -1;
         std::string temporary;  // TemporaryName in that folder
         std::string leaf;       // the name's last component
         std::string shown;
     };
+
+    // ".ncl-PPPPPPPP-NNNNNNNN.tmp": 8 hex digits of the PID and 8 of a per-process counter, 26
+    // bytes whatever the file is called, so every name the script parser accepts can be written.
+    std::string TemporaryName(pid_t pid, unsigned counter);
+    // True when `name` has exactly that form; `pid` gets its PID.
+    bool IsTemporaryName(std::string_view name, pid_t* pid = nullptr);
 }

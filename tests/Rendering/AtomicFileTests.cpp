@@ -13,8 +13,10 @@
 
 #include "AtomicFile.h"
 #include "DroppedUid.h"
+#include "PendingFile.h"
 #include "ScratchDirectory.h"
 
+using NCL::Rendering::IsTemporaryName;
 using NCL::Rendering::Status;
 using NCL::Rendering::WriteFileAtomically;
 
@@ -95,7 +97,9 @@ TEST(AtomicFile, DeviceFileIsRefusedAndLeftAlone) {
     ASSERT_EQ(stat("/dev/full", &after), 0);
     EXPECT_TRUE(S_ISCHR(after.st_mode));
     for (const auto& entry : std::filesystem::directory_iterator("/dev")) {
-        EXPECT_EQ(entry.path().filename().string().rfind(".full.tmp.", 0), std::string::npos) << entry.path();
+        pid_t pid = 0;
+        const bool ours = IsTemporaryName(entry.path().filename().string(), &pid) && pid == ::getpid();
+        EXPECT_FALSE(ours) << entry.path();
     }
 }
 
@@ -119,7 +123,8 @@ TEST(AtomicFile, WriteErrorPartWayLeavesTheOldFileAndNoTemporary) {
         status = AtomicFileTests::Write(target, big);
     }
     ASSERT_FALSE(status.IsOk());
-    EXPECT_EQ(status.Message(), target.string() + ": write failed: File too large");
+    EXPECT_EQ(status.Message(),
+              target.string() + ": file size limit exceeded (RLIMIT_FSIZE): write failed: File too large");
     EXPECT_EQ(AtomicFileTests::Contents(target), "old");
     EXPECT_EQ(dir.Entries(), std::vector<std::string>{"frame.png"});
 }
