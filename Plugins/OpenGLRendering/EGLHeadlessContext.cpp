@@ -5,7 +5,6 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
-
 #include <cstdio>
 #include <map>
 #include <mutex>
@@ -14,6 +13,7 @@
 #include <vector>
 
 #include "HeadlessBackends.h"
+#include "HeadlessContext.h"
 #include "SharedLibrary.h"
 
 namespace NCL::Rendering::Backends {

@@ -1,9 +1,13 @@
 #pragma once
-// Internal to the plugin: the three backend factories behind CreateHeadlessContext.
+// Internal to the plugin: the three backend factories behind CreateHeadlessContext
+// (HeadlessContext.cpp), each defined in its backend's file, which includes HeadlessContext.h.
 #include <memory>
 #include <string>
 
-#include "HeadlessContext.h"
+namespace NCL::Rendering {
+    class HeadlessContext;
+    struct HeadlessContextOptions;
+}
 
 namespace NCL::Rendering::Backends {
     // Each returns a context that is current on the calling thread, or null with `why` set to a

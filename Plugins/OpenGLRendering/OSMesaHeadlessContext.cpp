@@ -5,6 +5,7 @@
 #include <string>
 
 #include "HeadlessBackends.h"
+#include "HeadlessContext.h"
 #include "SharedLibrary.h"
 
 namespace NCL::Rendering::Backends {
