@@ -14,16 +14,7 @@
 #define STBI_FAILURE_USERMSG
 #define STBI_ONLY_PNG
 #define STBI_MAX_DIMENSIONS 16384   // == MaxDecodedImageSide
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#endif
-#include <stb_image.h>
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
+#include "StbHeaders.h"
 
 namespace NCL::Rendering {
     static_assert(STBI_MAX_DIMENSIONS == MaxDecodedImageSide);

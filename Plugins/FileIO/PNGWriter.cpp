@@ -103,16 +103,7 @@ namespace NCL::Rendering::PNGWriterDetail {
 #define STBI_WRITE_NO_STDIO
 #define STBIW_ZLIB_COMPRESS NCL::Rendering::PNGWriterDetail::ZlibCompress
 #define STBIW_CRC32 NCL::Rendering::PNGWriterDetail::Crc32
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#endif
-#include <stb_image_write.h>
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
+#include "StbHeaders.h"
 
 namespace NCL::Rendering {
     namespace {
