@@ -3,9 +3,8 @@
 add_library(ncl_assets INTERFACE)
 target_compile_definitions(ncl_assets INTERFACE NCL_ASSET_DIR="${PROJECT_SOURCE_DIR}/Assets/")
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Script/CMakeLists.txt)
-    add_subdirectory(Script)
-endif()
+add_subdirectory(Text)
+add_subdirectory(Script)
 add_subdirectory(Records)
 
 # The tutorial's game logic, without GL: world set-up, camera, selection, sight rays, layers,
@@ -21,9 +20,7 @@ target_link_libraries(CSC8503Game PUBLIC CSC8503Records CSC8503Common ncl_assets
 add_executable(world-query-example WorldQueryExample.cpp)
 target_link_libraries(world-query-example PRIVATE CSC8503Common ncl_warnings)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Renderer/CMakeLists.txt)
-    add_subdirectory(Renderer)
-endif()
+add_subdirectory(Renderer)
 
 if(TARGET GameTechRenderer)
     # render-scene: the default TutorialGame world (optionally clicked) rendered to a PNG.

@@ -13,20 +13,13 @@ function(ncl_add_test_area name)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(area Maths Collision World Rendering Script Game Scenes Video)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-        add_subdirectory(${area})
-    endif()
+foreach(area Maths Collision World Rendering Text Script Game Scenes Video)
+    add_subdirectory(${area})
 endforeach()
 
 # Robustness: the fuzz targets' replay test, and the demo's exit codes and hostile inputs run
-# through the real executable (tests/robustness/); the include-layering check (tests/layering/).
-foreach(area fuzz robustness layering report junit)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-        add_subdirectory(${area})
-    endif()
+# through the real executable (tests/robustness/); the include-layering check (tests/layering/);
+# the benchmark's smoke run (tests/bench/).
+foreach(area fuzz robustness layering report junit bench)
+    add_subdirectory(${area})
 endforeach()
-
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-    add_subdirectory(bench)
-endif()

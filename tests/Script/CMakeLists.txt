@@ -2,7 +2,6 @@ ncl_add_test_area(ScriptTests
     KeyboardTests.cpp
     MouseTests.cpp
     InputNamesTests.cpp
-    EditDistanceTests.cpp
     ScriptLexerTests.cpp
     ScriptParserTests.cpp
     ScriptHostileInputTests.cpp

@@ -5,14 +5,14 @@
 
 #include <string_view>
 
-using namespace NCL::CSC8503;
-using namespace NCL::Maths;
-
 namespace EditDistanceTests {
+    using NCL::CSC8503::ClosestName;
+    using NCL::CSC8503::EditDistance;
     constexpr std::string_view commands[] = {"window", "camera", "mouse", "move", "click", "wait", "wheel"};
 }
 
 TEST(EditDistance, CountsInsertDeleteSubstituteAndSwap) {
+    using EditDistanceTests::EditDistance;
     EXPECT_EQ(EditDistance("", ""), 0);
     EXPECT_EQ(EditDistance("abc", ""), 3);
     EXPECT_EQ(EditDistance("clik", "click"), 1);    // insert
@@ -24,6 +24,7 @@ TEST(EditDistance, CountsInsertDeleteSubstituteAndSwap) {
 }
 
 TEST(EditDistance, ClosestNameSuggestsOnlyLikelyTypos) {
+    using EditDistanceTests::ClosestName;
     using EditDistanceTests::commands;
     EXPECT_EQ(ClosestName("clik", commands), "click");
     EXPECT_EQ(ClosestName("camra", commands), "camera");
