@@ -1,7 +1,9 @@
-# The asset folder every default path starts from: NCL_ASSET_DIR is defined here and nowhere
-# else; each library whose headers use it links this.
-add_library(ncl_assets INTERFACE)
-target_compile_definitions(ncl_assets INTERFACE NCL_ASSET_DIR="${PROJECT_SOURCE_DIR}/Assets/")
+# The asset folder every default path starts from, DefaultAssetDir() (Assets/AssetDir.h).
+# NCL_ASSET_DIR is defined here and nowhere else; the targets that link this see it too.
+add_library(ncl_assets STATIC Assets/AssetDir.cpp)
+target_include_directories(ncl_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Assets)
+target_compile_definitions(ncl_assets PUBLIC NCL_ASSET_DIR="${PROJECT_SOURCE_DIR}/Assets/")
+target_link_libraries(ncl_assets PRIVATE ncl_warnings)
 
 add_subdirectory(Text)
 add_subdirectory(Script)

@@ -6,6 +6,7 @@
 // uses; L locks the camera to the selected object; F1 resets the world, F2 the camera.
 // It reads input and writes the world and Debug lines/text; it never draws (GameTechRenderer
 // does), so it runs and is tested without GL.
+#include "AssetDir.h"
 #include "Debug.h"
 #include "GameWorld.h"
 #include "InputState.h"
@@ -43,9 +44,8 @@ namespace NCL::CSC8503 {
 
         // `seed` fixes the world's layout: the same seed gives the same world every run. The
         // world's triangle mesh (a torus) is read from `assetDir`/Meshes/torus.obj; when that
-        // fails the world is built without it and MissingAssets() says why. NCL_ASSET_DIR is
-        // defined by the build (ncl_assets in CSC8503/CMakeLists.txt).
-        explicit TutorialGame(unsigned seed = 1234, const std::filesystem::path& assetDir = NCL_ASSET_DIR);
+        // fails the world is built without it and MissingAssets() says why.
+        explicit TutorialGame(unsigned seed = 1234, const std::filesystem::path& assetDir = DefaultAssetDir());
         // The world and camera of a scene file (SceneFile.h) instead: F1 and F2 restore them.
         // The demo's default world is Assets/Scenes/default.json, the seeded world of seed 1234.
         explicit TutorialGame(std::shared_ptr<const SceneDescription> scene);

@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "AssetDir.h"
 #include "GameWorld.h"
 #include "TriangleMesh.h"
 #include "HeadlessContext.h"
@@ -40,8 +41,8 @@ namespace NCL::CSC8503 {
         int height = 720;
         int samples = 4;             // MSAA for the picture (the pick map is never multisampled)
         int shadowMapSize = 2048;
-        // Holds Shaders/ and Textures/; NCL_ASSET_DIR is the build's (CSC8503/CMakeLists.txt).
-        std::filesystem::path assetDir = NCL_ASSET_DIR;
+        // Holds Shaders/ and Textures/ (AssetDir.h: the build's Assets/ by default).
+        std::filesystem::path assetDir = DefaultAssetDir();
         Maths::Vector4 skyColour{0.53f, 0.72f, 0.90f, 1.0f};
         // The direction light travels (towards the scene); normalised on use.
         Maths::Vector3 lightDirection{0.45f, -1.0f, -0.3f};
