@@ -253,28 +253,28 @@ namespace NCL::CSC8503 {
 
         // The ray's splatted constants.
         struct RayLanes {
-            F4 on[3], of[3], in[3], inf[3];
-            int nr[3], fr[3];
+            F4 orgNear[3], orgFar[3], invNear[3], invFar[3];
+            int nearRow[3], farRow[3];
             explicit RayLanes(const BVHRay& r) {
                 for (int a = 0; a < 3; ++a) {
-                    on[a] = Splat(r.orgNear[a]);
-                    of[a] = Splat(r.orgFar[a]);
-                    in[a] = Splat(r.invNear[a]);
-                    inf[a] = Splat(r.invFar[a]);
-                    nr[a] = r.nearRow[a];
-                    fr[a] = r.farRow[a];
+                    orgNear[a] = Splat(r.orgNear[a]);
+                    orgFar[a] = Splat(r.orgFar[a]);
+                    invNear[a] = Splat(r.invNear[a]);
+                    invFar[a] = Splat(r.invFar[a]);
+                    nearRow[a] = r.nearRow[a];
+                    farRow[a] = r.farRow[a];
                 }
             }
             // Slab test of four boxes against [0, tmax]: bit i set when box i is passed; its entry
             // distance in tNear[i] (16-byte aligned rows).
             // Rows of `b` are `stride` floats apart.
             int Test(const float* b, size_t stride, float tmax, float* tNear) const {
-                const F4 n0 = Mul(Sub(Load(b + nr[0] * stride), on[0]), in[0]);
-                const F4 n1 = Mul(Sub(Load(b + nr[1] * stride), on[1]), in[1]);
-                const F4 n2 = Mul(Sub(Load(b + nr[2] * stride), on[2]), in[2]);
-                const F4 f0 = Mul(Sub(Load(b + fr[0] * stride), of[0]), inf[0]);
-                const F4 f1 = Mul(Sub(Load(b + fr[1] * stride), of[1]), inf[1]);
-                const F4 f2 = Mul(Sub(Load(b + fr[2] * stride), of[2]), inf[2]);
+                const F4 n0 = Mul(Sub(Load(b + nearRow[0] * stride), orgNear[0]), invNear[0]);
+                const F4 n1 = Mul(Sub(Load(b + nearRow[1] * stride), orgNear[1]), invNear[1]);
+                const F4 n2 = Mul(Sub(Load(b + nearRow[2] * stride), orgNear[2]), invNear[2]);
+                const F4 f0 = Mul(Sub(Load(b + farRow[0] * stride), orgFar[0]), invFar[0]);
+                const F4 f1 = Mul(Sub(Load(b + farRow[1] * stride), orgFar[1]), invFar[1]);
+                const F4 f2 = Mul(Sub(Load(b + farRow[2] * stride), orgFar[2]), invFar[2]);
                 const F4 tn = Max(n0, Max(n1, Max(n2, Splat(0.0f))));
                 const F4 tf = Min(f0, Min(f1, Min(f2, Splat(tmax))));
                 Store(tNear, tn);

@@ -139,12 +139,13 @@ void GameWorld::RaycastClosestBatch(std::span<const Ray> rays, std::span<RayColl
     // coherent, such as a tile of camera rays; WorldBVH::ClosestPacket); a run holding an invalid
     // ray, and the tail, go one ray at a time.
     const bool packets = settings.maxDistance >= 0.0f;
+    const bool interleave = accel.InterleaveBatches();
     auto run = [&](size_t begin, size_t end) {
         size_t i = begin;
         for (; packets && i + WorldBVH::PacketRays <= end; i += WorldBVH::PacketRays) {
             const std::span<const Ray> group = rays.subspan(i, WorldBVH::PacketRays);
             if (std::all_of(group.begin(), group.end(), [](const Ray& r) { return r.IsValid(); })) {
-                accel.ClosestPacket(group, settings, &out[i], &hit[i]);
+                accel.ClosestPacket(group, settings, interleave, &out[i], &hit[i]);
             } else {
                 for (size_t k = i; k < i + WorldBVH::PacketRays; ++k) {
                     hit[k] = RaycastClosest(rays[k], out[k], settings) ? 1 : 0;

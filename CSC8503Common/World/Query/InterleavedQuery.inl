@@ -35,10 +35,10 @@ void ClosestInterleaved(const WorldBVHDetail::QueryData& d, const Ray* rays, int
     auto nextTree = [&](Walk& w) {
         const bool fromDelta = w.tree == d.deltaTree;
         w.tree = w.tree == nullptr ? d.deltaTree : fromDelta ? d.mainTree : nullptr;
-        w.slots = w.tree == d.deltaTree ? d.deltaShapes : d.mainSlots;
+        w.slots = w.tree == d.deltaTree ? d.deltaShapes : d.mainShapes;
         if (w.tree && w.tree->IsEmpty()) {
             w.tree = w.tree == d.deltaTree ? d.mainTree : nullptr;
-            w.slots = d.mainSlots;
+            w.slots = d.mainShapes;
             if (w.tree && w.tree->IsEmpty()) {
                 w.tree = nullptr;
             }

@@ -6,27 +6,27 @@
 // the same lanes pass with the same entry distances.
 struct Lanes {
     static constexpr bool VisitSetBits = true;  // BVHTraverse.inl
-    __m256 on[3], of[3], in[3], inf[3];
-    int nr[3], fr[3];
+    __m256 orgNear[3], orgFar[3], invNear[3], invFar[3];
+    int nearRow[3], farRow[3];
     explicit Lanes(const BVHRay& r) {
         for (int a = 0; a < 3; ++a) {
-            on[a] = _mm256_set1_ps(r.orgNear[a]);
-            of[a] = _mm256_set1_ps(r.orgFar[a]);
-            in[a] = _mm256_set1_ps(r.invNear[a]);
-            inf[a] = _mm256_set1_ps(r.invFar[a]);
-            nr[a] = r.nearRow[a];
-            fr[a] = r.farRow[a];
+            orgNear[a] = _mm256_set1_ps(r.orgNear[a]);
+            orgFar[a] = _mm256_set1_ps(r.orgFar[a]);
+            invNear[a] = _mm256_set1_ps(r.invNear[a]);
+            invFar[a] = _mm256_set1_ps(r.invFar[a]);
+            nearRow[a] = r.nearRow[a];
+            farRow[a] = r.farRow[a];
         }
     }
     uint32_t TestNode(const BVH8::Node& n, float tmax, float* tNear) const {
         const float* b = &n.bounds[0][0];
         constexpr int S = BVH8::NodeWidth;
-        const __m256 n0 = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(b + nr[0] * S), on[0]), in[0]);
-        const __m256 n1 = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(b + nr[1] * S), on[1]), in[1]);
-        const __m256 n2 = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(b + nr[2] * S), on[2]), in[2]);
-        const __m256 f0 = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(b + fr[0] * S), of[0]), inf[0]);
-        const __m256 f1 = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(b + fr[1] * S), of[1]), inf[1]);
-        const __m256 f2 = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(b + fr[2] * S), of[2]), inf[2]);
+        const __m256 n0 = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(b + nearRow[0] * S), orgNear[0]), invNear[0]);
+        const __m256 n1 = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(b + nearRow[1] * S), orgNear[1]), invNear[1]);
+        const __m256 n2 = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(b + nearRow[2] * S), orgNear[2]), invNear[2]);
+        const __m256 f0 = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(b + farRow[0] * S), orgFar[0]), invFar[0]);
+        const __m256 f1 = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(b + farRow[1] * S), orgFar[1]), invFar[1]);
+        const __m256 f2 = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(b + farRow[2] * S), orgFar[2]), invFar[2]);
         // MINPS/MAXPS order as RayLanes: a NaN in the first operand gives the second.
         const __m256 tn = _mm256_max_ps(n0, _mm256_max_ps(n1, _mm256_max_ps(n2, _mm256_setzero_ps())));
         const __m256 tf = _mm256_min_ps(f0, _mm256_min_ps(f1, _mm256_min_ps(f2, _mm256_set1_ps(tmax))));
@@ -37,14 +37,16 @@ struct Lanes {
         return static_cast<uint32_t>(_mm256_movemask_ps(_mm256_cmp_ps(tn, tf, _CMP_LE_OS)));
 #endif
     }
+    // The lower four lanes.
+    static __m128 Low(__m256 v) { return _mm256_castps256_ps128(v); }
     uint32_t TestLeaf(const BVH8::Leaf& l, float tmax, float* tNear) const {
         const float* b = &l.bounds[0][0];
-        const __m128 n0 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(b + nr[0] * 4), _mm256_castps256_ps128(on[0])), _mm256_castps256_ps128(in[0]));
-        const __m128 n1 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(b + nr[1] * 4), _mm256_castps256_ps128(on[1])), _mm256_castps256_ps128(in[1]));
-        const __m128 n2 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(b + nr[2] * 4), _mm256_castps256_ps128(on[2])), _mm256_castps256_ps128(in[2]));
-        const __m128 f0 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(b + fr[0] * 4), _mm256_castps256_ps128(of[0])), _mm256_castps256_ps128(inf[0]));
-        const __m128 f1 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(b + fr[1] * 4), _mm256_castps256_ps128(of[1])), _mm256_castps256_ps128(inf[1]));
-        const __m128 f2 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(b + fr[2] * 4), _mm256_castps256_ps128(of[2])), _mm256_castps256_ps128(inf[2]));
+        const __m128 n0 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(b + nearRow[0] * 4), Low(orgNear[0])), Low(invNear[0]));
+        const __m128 n1 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(b + nearRow[1] * 4), Low(orgNear[1])), Low(invNear[1]));
+        const __m128 n2 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(b + nearRow[2] * 4), Low(orgNear[2])), Low(invNear[2]));
+        const __m128 f0 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(b + farRow[0] * 4), Low(orgFar[0])), Low(invFar[0]));
+        const __m128 f1 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(b + farRow[1] * 4), Low(orgFar[1])), Low(invFar[1]));
+        const __m128 f2 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(b + farRow[2] * 4), Low(orgFar[2])), Low(invFar[2]));
         const __m128 tn = _mm_max_ps(n0, _mm_max_ps(n1, _mm_max_ps(n2, _mm_setzero_ps())));
         const __m128 tf = _mm_min_ps(f0, _mm_min_ps(f1, _mm_min_ps(f2, _mm_set1_ps(tmax))));
         _mm_store_ps(tNear, tn);

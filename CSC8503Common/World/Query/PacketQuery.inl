@@ -19,8 +19,10 @@ constexpr int PacketMaxRays = static_cast<int>(WorldBVH::PacketRays);
 
 // The packet's interval slab constants, four lanes wide.
 struct PacketLanes {
-    BVHDetail::F4 onLo[3], onHi[3], ofLo[3], ofHi[3], inLo[3], inHi[3], ifLo[3], ifHi[3];
-    int nr[3], fr[3];
+    // Per axis, the smallest (Lo) and largest (Hi) of the rays' BVHRay values.
+    BVHDetail::F4 orgNearLo[3], orgNearHi[3], orgFarLo[3], orgFarHi[3];
+    BVHDetail::F4 invNearLo[3], invNearHi[3], invFarLo[3], invFarHi[3];
+    int nearRow[3], farRow[3];
 
     PacketLanes(const BVHRay* rays, int count) {
         using namespace BVHDetail;
@@ -34,10 +36,12 @@ struct PacketLanes {
                     v[2 * k + 1] = std::max(v[2 * k + 1], x[k]);
                 }
             }
-            onLo[a] = Splat(v[0]), onHi[a] = Splat(v[1]), ofLo[a] = Splat(v[2]), ofHi[a] = Splat(v[3]);
-            inLo[a] = Splat(v[4]), inHi[a] = Splat(v[5]), ifLo[a] = Splat(v[6]), ifHi[a] = Splat(v[7]);
-            nr[a] = rays[0].nearRow[a];
-            fr[a] = rays[0].farRow[a];
+            orgNearLo[a] = Splat(v[0]), orgNearHi[a] = Splat(v[1]);
+            orgFarLo[a] = Splat(v[2]), orgFarHi[a] = Splat(v[3]);
+            invNearLo[a] = Splat(v[4]), invNearHi[a] = Splat(v[5]);
+            invFarLo[a] = Splat(v[6]), invFarHi[a] = Splat(v[7]);
+            nearRow[a] = rays[0].nearRow[a];
+            farRow[a] = rays[0].farRow[a];
         }
     }
 
@@ -47,11 +51,13 @@ struct PacketLanes {
         using namespace BVHDetail;
         F4 tn = Splat(0.0f), tf = Splat(tmax);
         for (int a = 0; a < 3; ++a) {
-            const F4 bn = Load(b + nr[a] * stride), bf = Load(b + fr[a] * stride);
-            const F4 nLo = Sub(bn, onHi[a]), nHi = Sub(bn, onLo[a]);
-            const F4 fLo = Sub(bf, ofHi[a]), fHi = Sub(bf, ofLo[a]);
-            const F4 near = Min(Min(Mul(nLo, inLo[a]), Mul(nLo, inHi[a])), Min(Mul(nHi, inLo[a]), Mul(nHi, inHi[a])));
-            const F4 far = Max(Max(Mul(fLo, ifLo[a]), Mul(fLo, ifHi[a])), Max(Mul(fHi, ifLo[a]), Mul(fHi, ifHi[a])));
+            const F4 bn = Load(b + nearRow[a] * stride), bf = Load(b + farRow[a] * stride);
+            const F4 nLo = Sub(bn, orgNearHi[a]), nHi = Sub(bn, orgNearLo[a]);
+            const F4 fLo = Sub(bf, orgFarHi[a]), fHi = Sub(bf, orgFarLo[a]);
+            const F4 near = Min(Min(Mul(nLo, invNearLo[a]), Mul(nLo, invNearHi[a])),
+                                Min(Mul(nHi, invNearLo[a]), Mul(nHi, invNearHi[a])));
+            const F4 far = Max(Max(Mul(fLo, invFarLo[a]), Mul(fLo, invFarHi[a])),
+                               Max(Mul(fHi, invFarLo[a]), Mul(fHi, invFarHi[a])));
             tn = Max(near, tn);
             tf = Min(far, tf);
         }
@@ -144,7 +150,7 @@ void TraversePacket(const BVH8& bvh, const BVHRay* rays, const Lanes* lanes, int
 // larger than the last-level cache (QueryData::interleave), one walk per ray, interleaved
 // (WorldBVHInterleave.inl).
 void ClosestPacket(const WorldBVHDetail::QueryData& d, const Ray* rays, int count, const RaycastSettings& settings,
-                   RayCollision* out, uint8_t* hit) {
+                   bool interleave, RayCollision* out, uint8_t* hit) {
     BVHRay br[PacketMaxRays];
     bool packet = count > 1;
     for (int i = 0; i < count && packet; ++i) {
@@ -157,7 +163,7 @@ void ClosestPacket(const WorldBVHDetail::QueryData& d, const Ray* rays, int coun
         }
     }
     if (!packet) {
-        if (d.interleave) {
+        if (interleave) {
             ClosestInterleaved(d, rays, count, settings, out, hit);
         } else {
             for (int i = 0; i < count; ++i) {
@@ -195,7 +201,7 @@ void ClosestPacket(const WorldBVHDetail::QueryData& d, const Ray* rays, int coun
         };
     };
     (TraversePacket)(*d.deltaTree, br, lanes, count, tmax, onSlot(d.deltaShapes));
-    (TraversePacket)(*d.mainTree, br, lanes, count, tmax, onSlot(d.mainSlots));
+    (TraversePacket)(*d.mainTree, br, lanes, count, tmax, onSlot(d.mainShapes));
     for (int i = 0; i < count; ++i) {
         hit[i] = collectors[i]->HadHit() ? 1 : 0;
         if (hit[i]) {

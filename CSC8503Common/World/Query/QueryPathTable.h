@@ -19,8 +19,10 @@ namespace NCL::CSC8503::WorldBVHDetail {
         bool (*closest)(const QueryData&, const Ray&, const RaycastSettings&, RayCollision&);
         bool (*any)(const QueryData&, const Ray&, const RaycastSettings&, RayCollision&);
         void (*all)(const QueryData&, const Ray&, const RaycastSettings&, std::vector<RayCollision>&);
-        // Closest for rays[0..count), count <= WorldBVH::PacketRays (PacketQuery.inl).
-        void (*closestPacket)(const QueryData&, const Ray*, int, const RaycastSettings&, RayCollision*, uint8_t*);
+        // Closest for rays[0..count), count <= WorldBVH::PacketRays; `interleave` as
+        // WorldBVH::ClosestPacket's.
+        void (*closestPacket)(const QueryData&, const Ray*, int, const RaycastSettings&, bool interleave,
+                              RayCollision*, uint8_t*);
     };
     extern const QueryPathFunctions BaselinePath;
 #if NCL_RAY_QUERY_X86_PATHS

@@ -71,7 +71,7 @@ bool Visit(const WorldBVHDetail::QueryData& d, const Ray& r, float& tmax, VisitF
     // Parenthesised: argument-dependent lookup would also find NCL::CSC8503's copy (BVH.h), which
     // is compiled for the baseline; this must be the copy of the enclosing namespace.
     return (TraverseBVH8<Lanes, false>)(*d.deltaTree, br, tmax, onSlot(d.deltaShapes), pre(d.deltaShapes), nullptr) ||
-           (TraverseBVH8<Lanes, false>)(*d.mainTree, br, tmax, onSlot(d.mainSlots), pre(d.mainSlots), nullptr);
+           (TraverseBVH8<Lanes, false>)(*d.mainTree, br, tmax, onSlot(d.mainShapes), pre(d.mainShapes), nullptr);
 }
 
 // The one traversal of every query: filters, tests and hands hits to the collector.

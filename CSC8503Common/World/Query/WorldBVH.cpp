@@ -77,8 +77,8 @@ void WorldBVH::PushDelta(GameObject& o) {
         Place(o, Delta, NoDeltaSlot);
         return;
     }
-    Place(o, Delta, static_cast<uint32_t>(deltaSlots.size()));
-    deltaSlots.push_back(&o);
+    Place(o, Delta, static_cast<uint32_t>(deltaObjects.size()));
+    deltaObjects.push_back(&o);
 }
 
 void WorldBVH::PushAlways(GameObject& o) {
@@ -90,14 +90,14 @@ void WorldBVH::Detach(GameObject& o) {
     Tracking& t = Track(o);
     switch (t.where) {
         case Main:
-            mainSlots[t.index] = SlotShape{};
+            mainShapes[t.index] = SlotShape{};
             mainTree.SetPrimitiveBox(t.index, BVHBox::Empty());
             --mainLive;
             ++mainRemoved;
             break;
         case Delta:
-            if (t.index < deltaSlots.size()) {
-                deltaSlots[t.index] = nullptr;
+            if (t.index < deltaObjects.size()) {
+                deltaObjects[t.index] = nullptr;
             }
             if (t.index < deltaShapes.size()) {
                 deltaShapes[t.index] = SlotShape{};
@@ -137,13 +137,14 @@ void WorldBVH::Clear() {
     tracking.clear();
     mainTree.Clear();
     deltaTree.Clear();
-    mainSlots.clear();
-    deltaSlots.clear();
+    mainShapes.clear();
+    deltaObjects.clear();
     deltaShapes.clear();
     always.clear();
     dirtyMain.clear();
     mainLive = mainRemoved = deltaLive = refitsSinceCheck = 0;
     deltaChanged = false;
+    PublishQueryData();
     needsUpdate.store(false, std::memory_order_release);
 }
 
@@ -258,16 +259,16 @@ void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects)
     // Padding slots stay empty; each object's copy is made from the object in input (world-ID,
     // usually allocation) order and stored at its slot, so that no pass chases objects in slot
     // order.
-    mainSlots.clear();
-    mainSlots.reserve(scratchOrder.size());
-    PrepareForFirstWrite(mainSlots.data(), sizeof(SlotShape) * scratchOrder.size());
-    mainSlots.resize(scratchOrder.size());
+    mainShapes.clear();
+    mainShapes.reserve(scratchOrder.size());
+    PrepareForFirstWrite(mainShapes.data(), sizeof(SlotShape) * scratchOrder.size());
+    mainShapes.resize(scratchOrder.size());
     RunParts(threads, [&](unsigned part) {
         const size_t begin = scratchObjects.size() * part / threads;
         const size_t end = scratchObjects.size() * (part + 1) / threads;
         for (size_t i = begin; i < end; ++i) {
             GameObject& o = *scratchObjects[i];
-            mainSlots[scratchSlotOf[i]] = MakeSlot(o);
+            mainShapes[scratchSlotOf[i]] = MakeSlot(o);
             Place(o, Main, scratchSlotOf[i]);
         }
     });
@@ -279,7 +280,7 @@ void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects)
     std::vector<uint32_t>().swap(scratchOrder);
     mainRemoved = 0;
     deltaTree.Clear();
-    std::vector<GameObject*>().swap(deltaSlots);  // may have held every object added since the last build
+    std::vector<GameObject*>().swap(deltaObjects);  // may have held every object added since the last build
     deltaShapes.clear();
     deltaLive = 0;
     deltaChanged = false;
@@ -291,7 +292,7 @@ void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects)
 void WorldBVH::RebuildDelta() {
     scratchBoxes.clear();
     scratchObjects.clear();
-    for (GameObject* o : deltaSlots) {
+    for (GameObject* o : deltaObjects) {
         if (!o) {
             continue;
         }
@@ -310,12 +311,12 @@ void WorldBVH::RebuildDelta() {
         }
     }
     deltaTree.Build(scratchBoxes, scratchOrder, {BuildThreads(scratchBoxes.size())});
-    deltaSlots.assign(scratchOrder.size(), nullptr);
+    deltaObjects.assign(scratchOrder.size(), nullptr);
     deltaShapes.assign(scratchOrder.size(), SlotShape{});
     for (size_t s = 0; s < scratchOrder.size(); ++s) {
         if (scratchOrder[s] != BVH8::NoPrimitive) {
             GameObject* o = scratchObjects[scratchOrder[s]];
-            deltaSlots[s] = o;
+            deltaObjects[s] = o;
             deltaShapes[s] = MakeSlot(*o);
             Place(*o, Delta, static_cast<uint32_t>(s));
         }
@@ -326,7 +327,7 @@ void WorldBVH::RebuildDelta() {
 
 void WorldBVH::Update(std::span<const std::unique_ptr<GameObject>> objects) {
     for (const uint32_t slot : dirtyMain) {
-        GameObject* o = mainSlots[slot].object;
+        GameObject* o = mainShapes[slot].object;
         if (!o) {
             continue;  // removed since
         }
@@ -335,11 +336,11 @@ void WorldBVH::Update(std::span<const std::unique_ptr<GameObject>> objects) {
         switch (ObjectWorldBox(*o, box)) {
             case BoundsKind::Finite:
                 mainTree.SetPrimitiveBox(slot, box);
-                mainSlots[slot] = MakeSlot(*o);
+                mainShapes[slot] = MakeSlot(*o);
                 break;
             case BoundsKind::Empty:
                 mainTree.SetPrimitiveBox(slot, BVHBox::Empty());  // stays, unhittable, until a rebuild
-                mainSlots[slot] = MakeSlot(*o);
+                mainShapes[slot] = MakeSlot(*o);
                 break;
             case BoundsKind::Unbounded:
                 Detach(*o);
@@ -364,13 +365,19 @@ void WorldBVH::Update(std::span<const std::unique_ptr<GameObject>> objects) {
     } else if (deltaChanged) {
         RebuildDelta();
     }
+    PublishQueryData();
     needsUpdate.store(false, std::memory_order_release);
+}
+
+void WorldBVH::PublishQueryData() {
+    queryData = {&mainTree, mainShapes.data(), &deltaTree, deltaShapes.data(), always};
+    mainBytes = mainTree.MemoryBytes() + mainShapes.size() * sizeof(SlotShape);
 }
 
 void WorldBVH::RefreshFilters(GameObject& o) {
     const Tracking& t = Track(o);
     if (t.where == Main) {
-        CopyFilters(o, mainSlots[t.index]);
+        CopyFilters(o, mainShapes[t.index]);
     } else if (t.where == Delta && t.index < deltaShapes.size() && deltaShapes[t.index].object == &o) {
         CopyFilters(o, deltaShapes[t.index]);
     }
@@ -383,8 +390,8 @@ WorldBVH::Stats WorldBVH::GetStats() const {
     s.alwaysObjects = always.size();
     s.nodes = mainTree.NodeCount() + deltaTree.NodeCount();
     s.treeBytes = mainTree.MemoryBytes() + deltaTree.MemoryBytes() + dirtyMain.capacity() * sizeof(uint32_t);
-    s.slotBytes = (mainSlots.capacity() + deltaShapes.capacity()) * sizeof(SlotShape) +
-                  (deltaSlots.capacity() + always.capacity()) * sizeof(GameObject*) +
+    s.slotBytes = (mainShapes.capacity() + deltaShapes.capacity()) * sizeof(SlotShape) +
+                  (deltaObjects.capacity() + always.capacity()) * sizeof(GameObject*) +
                   tracking.capacity() * sizeof(Tracking);
     s.bytes = s.treeBytes + s.slotBytes;
     s.sahCost = mainTree.SAHCost();

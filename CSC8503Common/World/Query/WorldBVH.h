@@ -57,15 +57,14 @@ namespace NCL::CSC8503 {
         // Copies the object's filtered values (active flag and layer, world ID) into its slot.
         void CopyFilters(const GameObject& o, SlotShape& s);
 
-        // What a query reads, for the per-instruction-set query paths (RayQueryPath.h).
+        // What a query reads, for the per-instruction-set query paths (QueryPathTable.h): the
+        // trees and their shape records in slot order, and the objects tested by every ray.
         struct QueryData {
             const BVH8* mainTree;
-            const SlotShape* mainSlots;
+            const SlotShape* mainShapes;
             const BVH8* deltaTree;
             const SlotShape* deltaShapes;
             std::span<GameObject* const> always;
-            // Incoherent rays of a batch walk interleaved (BatchInterleave, RayQueryPath.h).
-            bool interleave;
         };
     }
 
@@ -117,9 +116,14 @@ namespace NCL::CSC8503 {
         // packet when the rays are coherent (the same direction signs, within 0.05 rad of each
         // other), else one at a time; the answers are Closest's bit for bit either way
         // (WorldBVHPacket.inl). hit[i] is 1 or 0; out[i] is written only on a hit.
+        // `interleave`: rays that are not coherent walk interleaved (InterleavedQuery.inl) rather
+        // than one after the other; a batch takes it once from InterleaveBatches().
         static constexpr size_t PacketRays = 16;
-        void ClosestPacket(std::span<const Ray> rays, const RaycastSettings& settings, RayCollision* out,
-                           uint8_t* hit) const;
+        void ClosestPacket(std::span<const Ray> rays, const RaycastSettings& settings, bool interleave,
+                           RayCollision* out, uint8_t* hit) const;
+        // Whether a batch's incoherent packets walk interleaved: GetBatchInterleave()
+        // (RayQueryPath.h), Auto deciding by the size of the main tree and its shape records.
+        bool InterleaveBatches() const;
 
         Stats GetStats() const;
 
@@ -147,13 +151,14 @@ namespace NCL::CSC8503 {
         void PushDelta(GameObject& o);
         void PushAlways(GameObject& o);
 
-        WorldBVHDetail::QueryData Data() const;
+        // Sets queryData and mainBytes from the arrays; at the end of every Update() and Clear().
+        void PublishQueryData();
 
         std::vector<Tracking> tracking;  // by world handle
         BVH8 mainTree;
-        std::vector<SlotShape> mainSlots;  // slot -> shape and object; object nullptr for padding or removed
+        std::vector<SlotShape> mainShapes;  // slot -> shape and object; object nullptr for padding or removed
         BVH8 deltaTree;
-        std::vector<GameObject*> deltaSlots;  // slot -> object (after the last delta build) then new ones
+        std::vector<GameObject*> deltaObjects;  // slot -> object (after the last delta build) then new ones
         std::vector<SlotShape> deltaShapes;   // slot -> shape, as of the last delta build
         std::vector<GameObject*> always;
         std::vector<uint32_t> dirtyMain;      // main slots whose object changed
@@ -166,6 +171,9 @@ namespace NCL::CSC8503 {
         uint64_t fullBuilds = 0;
         uint64_t refitCount = 0;
         std::atomic<bool> needsUpdate{false};
+        // What the queries read, as of the last Update() or Clear().
+        WorldBVHDetail::QueryData queryData{&mainTree, nullptr, &deltaTree, nullptr, {}};
+        size_t mainBytes = 0;  // the main tree and its shape records, as of the last Update() or Clear()
 
         std::vector<BVHBox> scratchBoxes;
         std::vector<GameObject*> scratchObjects;

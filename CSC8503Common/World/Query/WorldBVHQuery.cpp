@@ -5,26 +5,25 @@
 
 using namespace NCL::CSC8503;
 
-WorldBVHDetail::QueryData WorldBVH::Data() const {
+bool WorldBVH::InterleaveBatches() const {
     const BatchInterleave mode = GetBatchInterleave();
-    const bool big = mainTree.MemoryBytes() + mainSlots.size() * sizeof(SlotShape) > BatchInterleaveAutoBytes;
-    return {&mainTree, mainSlots.data(), &deltaTree, deltaShapes.data(), always,
-            mode == BatchInterleave::Always || (mode == BatchInterleave::Auto && big)};
+    return mode == BatchInterleave::Always || (mode == BatchInterleave::Auto && mainBytes > BatchInterleaveAutoBytes);
 }
 
 bool WorldBVH::Closest(const Ray& r, const RaycastSettings& settings, RayCollision& closest) const {
-    return WorldBVHDetail::ActiveQueryPath().closest(Data(), r, settings, closest);
+    return WorldBVHDetail::ActiveQueryPath().closest(queryData, r, settings, closest);
 }
 
 bool WorldBVH::Any(const Ray& r, const RaycastSettings& settings, RayCollision& hit) const {
-    return WorldBVHDetail::ActiveQueryPath().any(Data(), r, settings, hit);
+    return WorldBVHDetail::ActiveQueryPath().any(queryData, r, settings, hit);
 }
 
 void WorldBVH::All(const Ray& r, const RaycastSettings& settings, std::vector<RayCollision>& hits) const {
-    WorldBVHDetail::ActiveQueryPath().all(Data(), r, settings, hits);
+    WorldBVHDetail::ActiveQueryPath().all(queryData, r, settings, hits);
 }
 
-void WorldBVH::ClosestPacket(std::span<const Ray> rays, const RaycastSettings& settings, RayCollision* out,
-                             uint8_t* hit) const {
-    WorldBVHDetail::ActiveQueryPath().closestPacket(Data(), rays.data(), static_cast<int>(rays.size()), settings, out, hit);
+void WorldBVH::ClosestPacket(std::span<const Ray> rays, const RaycastSettings& settings, bool interleave,
+                             RayCollision* out, uint8_t* hit) const {
+    WorldBVHDetail::ActiveQueryPath().closestPacket(queryData, rays.data(), static_cast<int>(rays.size()), settings,
+                                                    interleave, out, hit);
 }
