@@ -8,6 +8,7 @@ target_link_libraries(ncl_assets PRIVATE ncl_warnings)
 add_subdirectory(Text)
 add_subdirectory(Script)
 add_subdirectory(Records)
+add_subdirectory(Exercise)  # ncl_add_student_library; with NCL_EXERCISE_DIR the exercise build
 
 # The tutorial's game logic, without GL: world set-up, camera, selection, sight rays, layers,
 # and GameLoop, the one owner of a frame.

@@ -3,9 +3,9 @@
 # CSC8503ExerciseSupport (the framework's capsule and mesh tests, the engine libraries). The
 # student's functions live in namespace NCL::CSC8503::Exercise, so a program may link any number
 # of these beside the reference engine. Student code gets the usual warnings, never -Werror.
-set(NCL_STUDENT_FILES CollisionDetection.cpp GameWorld.cpp CameraRays.cpp FurtherWork.cpp)
-
 function(ncl_add_student_library target folder)
+    # The files of a student folder (CSC8503/Exercise/Template, tools/exercise.sh).
+    set(NCL_STUDENT_FILES CollisionDetection.cpp GameWorld.cpp CameraRays.cpp FurtherWork.cpp)
     get_filename_component(dir "${folder}" ABSOLUTE)
     set(sources "")
     foreach(file IN LISTS NCL_STUDENT_FILES)
