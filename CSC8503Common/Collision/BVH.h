@@ -1,34 +1,9 @@
 #pragma once
-// A wide bounding volume hierarchy over an array of axis-aligned boxes, for ray queries. It knows
-// nothing of objects or shapes: the caller builds it over boxes (world objects, triangles of a
-// mesh), gets back the order in which the primitives were laid out, and traverses it with a
-// callback that tests one primitive. BVH8 after its inner nodes, NodeWidth = 8 children wide;
-// leaves are blocks of LeafSize = 4 primitives.
-//
-// Layout: every inner node holds the boxes of its eight children as structure-of-arrays floats
-// (256 bytes, four cache lines), slab-tested four at a time with SSE (Wald et al., "Getting Rid of
-// Packets", 2008; Embree's BVH8 on 4-wide SIMD). Eight children rather than four make the tree
-// about a third shallower, and a ray's cost is dominated by the chain of dependent node loads
-// down it. A leaf is a block of up to four primitive boxes in the same layout, so its primitives
-// are box-tested four at a time before the callback runs. Empty lanes hold an empty box (+inf,
-// -inf) and are never hit. Nodes are stored in depth-first pre-order (a parent before its
-// children). A child's lines are prefetched as soon as the ray passes its box in the parent, and
-// the caller is told which primitive slots a passed leaf holds (Traverse's `pre`), so that it can
-// start loading their data too.
-//
-// Build: top-down binned SAH (Wald, "On fast Construction of SAH-based Bounding Volume
-// Hierarchies", 2007), 16 bins per axis over the primitive centroids, bin boxes grown four lanes
-// at a time; each node is made NodeWidth-wide by splitting its largest child until it has
-// NodeWidth (Embree's approach). Ranges of at most LeafSize primitives become leaves. Degenerate
-// ranges (all centroids equal) and very deep recursions fall back to a median split.
-//
-// Conservativeness: a ray passes a box when the box, grown by the ray's `margin` on every side,
-// overlaps the segment [0, tmax] of the ray as computed in floating point with the far distances
-// rounded up (Ize, "Robust BVH Ray Traversal", JCGT 2013: the far inverse direction scaled by
-// 1 + 2 gamma(3)). Callers add their own tolerance for their primitive tests to the boxes.
-//
-// The traversal loop itself is BVHTraverse.inl, so that the world query can compile it again for
-// other instruction sets (CSC8503Common/World/RayQueryPath.h); Traverse here is its baseline.
+// A wide bounding volume hierarchy over axis-aligned boxes, for ray queries. It knows nothing of
+// objects or shapes: the caller builds it over boxes (world objects, triangles of a mesh), stores
+// its primitives in the slot order the build returns, and traverses with a callback that tests one
+// slot. The traversal loop is BVHTraverse.inl, compiled again per instruction set by the world
+// query (World/Query/QueryPathUnit.inl); BVH8::Traverse is its portable copy.
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
@@ -57,7 +32,10 @@ namespace NCL::CSC8503 {
 
     // A ray prepared once for traversal: per axis the origin moved by the margin towards the near
     // and the far plane, the inverse direction (a zero component becomes +-1e30, keeping its sign,
-    // so no 0 * inf arises), the far inverse rounded up, and which bound is the near plane.
+    // so no 0 * inf arises), the far inverse rounded up, and which bound is the near plane. A box,
+    // grown by the margin, is passed when it overlaps [0, tmax] of the ray as computed in floating
+    // point with the far distances rounded up (Ize, "Robust BVH Ray Traversal", JCGT 2013: the
+    // far inverse scaled by 1 + 2 gamma(3)), so no box the ray touches is missed.
     struct BVHRay {
         float orgNear[3];
         float orgFar[3];
@@ -85,6 +63,10 @@ namespace NCL::CSC8503 {
         unsigned threads = 1;
     };
 
+    // NodeWidth = 8 children per inner node, their boxes as structure-of-arrays floats slab-tested
+    // four lanes at a time (Wald et al., "Getting Rid of Packets", 2008; Embree's BVH8); leaves are
+    // blocks of LeafSize = 4 primitive boxes in the same layout. Empty lanes hold an empty box
+    // (+inf, -inf) and are never passed. Nodes are stored in depth-first pre-order.
     class BVH8 {
     public:
         static constexpr uint32_t LeafSize = 4;
@@ -127,8 +109,10 @@ namespace NCL::CSC8503 {
 
         using BuildOptions = BVHBuildOptions;
 
-        // Builds over boxes[0..n). Empty boxes are allowed (they are never hit) but cost a slot;
-        // boxes must be finite otherwise. `order` receives, for each primitive slot s in
+        // Builds over boxes[0..n) by top-down binned SAH (Wald, "On fast Construction of SAH-based
+        // Bounding Volume Hierarchies", 2007; 16 bins per axis over the centroids), each node made
+        // NodeWidth wide by splitting its largest child, medians for degenerate or deep ranges.
+        // Empty boxes are allowed (they are never hit) but cost a slot; boxes must be finite otherwise. `order` receives, for each primitive slot s in
         // [0, SlotCount()), the input index laid out there, or NoPrimitive for a padding slot.
         // Traversal reports slots, so callers store their primitives in slot order.
         void Build(std::span<const BVHBox> boxes, std::vector<uint32_t>& order, const BuildOptions& options = {});
@@ -154,7 +138,7 @@ namespace NCL::CSC8503 {
         size_t NodeCount() const { return nodes.size(); }
         size_t LeafCount() const { return leaves.size(); }
         // The arrays Traverse walks (node 0 is the root), for traversals compiled apart, such as
-        // the world query's per-instruction-set paths (WorldBVHPaths.h).
+        // the world query's per-instruction-set paths (World/Query/QueryPathTable.h).
         const Node* NodeData() const { return nodes.data(); }
         const Leaf* LeafData() const { return leaves.data(); }
 
@@ -265,9 +249,8 @@ namespace NCL::CSC8503 {
                     farRow[a] = r.farRow[a];
                 }
             }
-            // Slab test of four boxes against [0, tmax]: bit i set when box i is passed; its entry
-            // distance in tNear[i] (16-byte aligned rows).
-            // Rows of `b` are `stride` floats apart.
+            // Slab test of four boxes (rows of `b` `stride` floats apart) against [0, tmax]: bit i
+            // set when box i is passed, its entry distance in tNear[i] (16-byte aligned rows).
             int Test(const float* b, size_t stride, float tmax, float* tNear) const {
                 const F4 n0 = Mul(Sub(Load(b + nearRow[0] * stride), orgNear[0]), invNear[0]);
                 const F4 n1 = Mul(Sub(Load(b + nearRow[1] * stride), orgNear[1]), invNear[1]);

@@ -1,9 +1,6 @@
-// BVH8's traversal loop, written once and compiled once per instruction set. No include guard on
-// purpose: BVH.h includes it into NCL::CSC8503 (the portable traversal, BVH8::Traverse), and each
-// of the world query's instruction-set files (CSC8503Common/World/WorldBVHQuery*.cpp) includes it
-// again into a namespace of its own inside a target region, so that the loop and everything
-// inlined into it is compiled for that instruction set without touching the inline functions
-// other files share (RayQueryPath.h).
+// BVH8's traversal loop, written once. No include guard: BVH.h includes it into NCL::CSC8503
+// (BVH8::Traverse), and each path of the world query (World/Query/QueryPathUnit.inl) again into
+// its own namespace inside its target region, compiled for that instruction set.
 //
 // Lanes is the instruction set's slab test of one ray:
 //   explicit Lanes(const BVHRay&);
@@ -11,10 +8,8 @@
 //   uint32_t TestLeaf(const BVH8::Leaf&, float tmax, float tNear[4]) const;
 // with the contract of BVHDetail::RayLanes::Test (entry distance in tNear, 32-byte aligned), and
 //   static constexpr bool VisitSetBits;
-// how the passed lanes are walked (in lane order either way): true, jumping from set bit to set
-// bit (count trailing zeros); false, stepping through the lanes. Measured on this project's
-// machine: jumping is about 10% faster for incoherent rays on the 8-lane paths, stepping about
-// 10-20% faster for camera rays and for the mesh BVH with the 4-lane test.
+// how the passed lanes are walked (in lane order either way): true, from set bit to set bit
+// (count trailing zeros); false, stepping through the lanes.
 
 // Starts loading a child (node or leaf block) into the cache.
 inline void BVH8PrefetchChild(const BVH8& bvh, int32_t ref) {

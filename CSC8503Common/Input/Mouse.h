@@ -22,7 +22,7 @@ namespace NCL {
     public:
         using Vector2 = Maths::Vector2;
 
-        // NCL's default: Camera::UpdateCamera turns 0.07 degrees per raw count of motion.
+        // NCL's default: UpdateCamera (CSC8503/Game) turns 0.07 degrees per raw count of motion.
         static constexpr float DefaultSensitivity = 0.07f;
 
         Mouse() = default;
@@ -35,7 +35,7 @@ namespace NCL {
 
         // Window pixels, top-left origin, +y down; inside [0, bounds] once bounds are set.
         Vector2 GetAbsolutePosition() const { return absolutePosition; }
-        // This frame's motion times the sensitivity (degrees for Camera::UpdateCamera); zero
+        // This frame's motion times the sensitivity (degrees for UpdateCamera); zero
         // without motion. Warping (SetAbsolutePosition) is not motion.
         Vector2 GetRelativePosition() const { return relativePosition; }
         // Wheel notches this frame (+ away from the user); 0 / false without wheel movement.

@@ -1,14 +1,12 @@
-// The closest-hit query for several incoherent rays with their traversals interleaved
-// (ClosestInterleaved, the fallback of ClosestPacket), compiled once per instruction set after
-// WorldBVHQuery.inl, in the same namespace. No include guard, for the same reason.
+// The closest-hit query for several incoherent rays with their walks interleaved
+// (ClosestInterleaved, a fallback of ClosestPacket), part of one query path (QueryPathUnit.inl,
+// after SingleRayQuery.inl). No include guard.
 //
-// An incoherent walk of a tree larger than the cache waits on one dependent load after another.
-// Here each ray keeps its own walk (stack, node, reach), and the rays take turns, one node or
-// leaf each (Kontkanen, Tabellion and Overbeck, "Coherent Out-of-Core Point-Based Global
-// Illumination", 2011, and the "interleaved traversal" of Aila and Laine, 2009, on a CPU): the
-// children a ray will visit next are prefetched during its turn and have arrived by its next.
-// Each ray's steps are exactly those of its own traversal (TraverseBVH8's loop, delta tree then
-// main tree), in the same order, so its answer is Closest's bit for bit.
+// Each ray keeps its own walk (stack, node, reach) and the rays take turns, one node or leaf each
+// (the "interleaved traversal" of Aila and Laine, 2009, on a CPU; Kontkanen, Tabellion and
+// Overbeck, 2011): what a ray visits next is prefetched during its turn and has arrived by its
+// next. Each ray's steps are exactly those of TraverseBVH8 (delta tree, then main tree), in the
+// same order, so its answer is Closest's bit for bit.
 
 void ClosestInterleaved(const WorldBVHDetail::QueryData& d, const Ray* rays, int count, const RaycastSettings& settings,
                         RayCollision* out, uint8_t* hit) {

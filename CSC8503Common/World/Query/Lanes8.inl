@@ -1,9 +1,7 @@
-// The 8-lane slab test of the AVX2 and AVX-512 query paths, BVHTraverse.inl's Lanes. No include
-// guard: included inside each path's target region and namespace. NCL_LANES_MASK_REGISTERS 1 (the
-// AVX-512 path) compares into a mask register (AVX-512VL), 0 (AVX2) through MOVMSKPS.
-//
-// BVHDetail::RayLanes's test on eight lanes at once: the same operations in the same order, so
-// the same lanes pass with the same entry distances.
+// The 8-lane slab test of the AVX2 and AVX-512 query paths, BVHTraverse.inl's Lanes, part of one
+// query path (QueryPathUnit.inl). No include guard. NCL_LANES_MASK_REGISTERS 1 compares into a mask
+// register (AVX-512VL), 0 through MOVMSKPS. The same operations in the same order as
+// BVHDetail::RayLanes, so the same lanes pass with the same entry distances.
 struct Lanes {
     static constexpr bool VisitSetBits = true;  // BVHTraverse.inl
     __m256 orgNear[3], orgFar[3], invNear[3], invFar[3];

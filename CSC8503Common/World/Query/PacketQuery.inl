@@ -1,19 +1,15 @@
-// The closest-hit query for a packet of rays (WorldBVH::ClosestPacket), compiled once per
-// instruction set with WorldBVHQuery.inl (included after it, in the same namespace). No include
-// guard, for the same reason.
+// The closest-hit query for a packet of rays (WorldBVH::ClosestPacket), part of one query path
+// (QueryPathUnit.inl, after SingleRayQuery.inl and InterleavedQuery.inl). No include guard.
 //
 // One traversal for the whole packet (Wald et al., "Interactive Rendering with Coherent Ray
-// Tracing", 2001; interval arithmetic on the packet's slabs as in Wald, Boulos and Shirley,
-// "Ray Tracing Deformable Scenes Using Dynamic Bounding Volume Hierarchies", 2007): a node's child
-// is entered when its box passes the interval test of the packet, and at a leaf every ray runs
-// its own leaf test and shape tests, exactly as its single-ray traversal would. The interval
-// test is conservative bit for bit, not only up to rounding: with every ray's near (far) plane on
-// the same side, ray i's computed entry fl(fl(b - o_i) * inv_i) lies between the products of the
-// corners of [fl(b - max o), fl(b - min o)] x [min inv, max inv] (rounding is monotonic), so the
-// packet's entry is <= every ray's and its exit >= every ray's, and a box any ray would enter
-// the packet enters. Each ray's answer is the minimum, by (distance, world ID), over the slots it
-// tests; it tests every slot its own traversal would have (and maybe more, each with the same
-// test), so the answers equal RaycastClosest's bit for bit whatever the order of the visits.
+// Tracing", 2001), a child entered when its box passes the interval test of the packet's slabs
+// (Wald, Boulos and Shirley, "Ray Tracing Deformable Scenes Using Dynamic Bounding Volume
+// Hierarchies", 2007); at a leaf each ray runs its own leaf and shape tests. The interval test is
+// conservative bit for bit: with every ray's near (far) plane on the same side, ray i's computed
+// entry fl(fl(b - o_i) * inv_i) lies between the products of the corners of
+// [fl(b - max o), fl(b - min o)] x [min inv, max inv] (rounding is monotonic), so a box any ray
+// would enter the packet enters. Each ray tests every slot its own traversal would (and maybe
+// more), and keeps the minimum by (distance, world ID): RaycastClosest's answer bit for bit.
 
 constexpr int PacketMaxRays = static_cast<int>(WorldBVH::PacketRays);
 
@@ -146,9 +142,8 @@ void TraversePacket(const BVH8& bvh, const BVHRay* rays, const Lanes* lanes, int
 // RaycastClosest for each of rays[0..count) (count <= PacketMaxRays, every ray valid), as one
 // packet when the rays allow it: every direction component with the same sign across the packet
 // (so the near planes agree) and the directions within 0.05 rad of the first (beyond that the
-// intervals pass too many boxes to pay); otherwise one ray at a time, or, when the structure is
-// larger than the last-level cache (QueryData::interleave), one walk per ray, interleaved
-// (WorldBVHInterleave.inl).
+// intervals pass too many boxes to pay); otherwise one ray at a time, or, when `interleave`, one
+// walk per ray, interleaved (InterleavedQuery.inl).
 void ClosestPacket(const WorldBVHDetail::QueryData& d, const Ray* rays, int count, const RaycastSettings& settings,
                    bool interleave, RayCollision* out, uint8_t* hit) {
     BVHRay br[PacketMaxRays];

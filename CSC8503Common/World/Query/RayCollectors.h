@@ -1,12 +1,9 @@
 #pragma once
-// How a world query keeps hits, in Jolt's style (CollisionCollectorImpl.h): one collector per
-// mode, each with the same small interface, so that one traversal serves every mode. Ties go to
-// the lower world ID everywhere. The exhaustive reference loop (GameWorld::RaycastExhaustive)
-// does not use these: it is the oracle they are checked against, written out on its own.
-//
-// Interface: EarlyOutDistance() is the furthest distance still wanted (a test is seeded with it
-// and the traversal prunes beyond it); AddHit(hit, worldID) offers a hit within it;
-// ShouldEarlyOut() says the query is answered.
+// How a world query keeps hits, one collector per mode with the same interface (Jolt's
+// CollisionCollectorImpl.h), so that one traversal serves every mode; ties go to the lower world
+// ID. EarlyOutDistance() is the furthest distance still wanted (tests are seeded with it, the
+// traversal prunes beyond it); AddHit(hit, worldID) offers a hit within it; ShouldEarlyOut() says
+// the query is answered. GameWorld::RaycastExhaustive, their oracle, does not use them.
 #include "Ray.h"
 #include "RaycastSettings.h"
 
@@ -75,14 +72,14 @@ namespace NCL::CSC8503 {
         bool found = false;
     };
 
-    // Every hit within range; Sorted() orders them by distance, then world ID.
+    // Every hit within range; AppendSorted() hands them out by distance, then world ID.
     class AllHitCollector {
     public:
         explicit AllHitCollector(float maxDistance) : limit(maxDistance) {}
         float EarlyOutDistance() const { return limit; }
         void AddHit(const RayCollision& c, int worldID) { hits.push_back({c, worldID}); }
         static constexpr bool ShouldEarlyOut() { return false; }
-        // Appends the hits, sorted, to `out`.
+        // Appends the hits to `out`, sorted by distance, then world ID.
         void AppendSorted(std::vector<RayCollision>& out) {
             std::sort(hits.begin(), hits.end(), [](const Entry& a, const Entry& b) {
                 return a.hit.rayDistance != b.hit.rayDistance ? a.hit.rayDistance < b.hit.rayDistance : a.id < b.id;

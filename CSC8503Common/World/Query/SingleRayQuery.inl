@@ -1,7 +1,6 @@
-// WorldBVH's queries, compiled once per instruction set (WorldBVHQueryPaths.h). No include guard:
-// each path's file includes it into a namespace of its own, inside its target region, after
-// defining `Lanes` (BVHTraverse.inl's node and leaf tests) and including BVHTraverse.inl there.
-// Names used unqualified: WorldBVHDetail's SlotShape and QueryData, the collectors.
+// WorldBVH's single-ray queries (Closest, Any, All) and the slot tests every walk shares, part of
+// one query path (QueryPathUnit.inl), in the path's namespace after `Lanes` and BVHTraverse.inl.
+// No include guard. Names used unqualified: WorldBVHDetail's SlotShape and QueryData, the collectors.
 
 // As CollisionDetection::RayIntersection(r, object, ...) on the object the copy was taken from.
 inline bool TestSlot(const Ray& r, const WorldBVHDetail::SlotShape& s, RayCollision& c, bool hitFromInside) {

@@ -1,30 +1,8 @@
 #pragma once
-// The ray acceleration structure behind GameWorld's queries: a BVH8 (BVH.h) over the world-space
-// bounds of the objects (WorldBounds.h), kept current as they change. Its jobs are split by file:
-// WorldBounds.cpp (the boxes and ray margins), WorldBVH.cpp (tracking and building),
-// WorldBVHQuery.cpp (traversal into the collectors of RayCollectors.h).
-//
-// Where an object lives (its entry in the tracking table, indexed by the object's dense world
-// handle, as Jolt's broad phase keeps a TrackingVector by body index; the object never sees it):
-//  - Main: a slot of the main tree (built over every object at the last full rebuild);
-//  - Delta: a slot of a small second tree over the objects added (or changed out of Parked or
-//    Always) since then, rebuilt whenever its set changes;
-//  - Always: objects whose bounds cannot be boxed (non-finite or negative sizes or transform, or a
-//    volume type without bounds): tested by every ray, as the exhaustive loop would;
-//  - Parked: objects without a volume, which no ray can hit (the next change moves them to Delta).
-// Changes arrive through MarkDirty and RefreshFilters (GameWorld forwards the objects'
-// observer calls), Add, Remove and Clear; Update() then refits the dirty main slots, rebuilds the
-// delta tree, and rebuilds everything when the main tree has degraded (SAH cost past 1.6x its
-// build's) or too much lives outside it (delta past max(64, n/16) objects, removed slots past n/4).
-//
-// Exactness: every primitive test is the volume's own test, on the slot's plain-number copy of
-// the object's values (PlainShape.h, tested with the same primitives as the volume's Raycast) or
-// on the live object (Live shapes), so hits are bit-identical to GameWorld::RaycastExhaustive.
-// The boxes only prune, and are grown so that they never prune a hit the shape test would report
-// (WorldBounds.h).
-//
-// Threads: the query functions are const and touch nothing shared; Update() is not, and must not
-// run while another thread queries (GameWorld serialises its lazy updates with a mutex).
+// The ray acceleration structure behind GameWorld's queries: a BVH8 (BVH.h) over the objects'
+// world bounds (WorldBounds.h), kept current as they change, with each slot's copy of what a shape
+// test needs, so that its hits are bit-identical to GameWorld::RaycastExhaustive. Tracking and
+// building in WorldBVH.cpp; the queries in WorldBVHQuery.cpp, on the path RayQueryPath.h chose.
 #include "BVH.h"
 #include "PlainShape.h"
 #include "Ray.h"
@@ -40,12 +18,9 @@ namespace NCL::CSC8503 {
     class GameObject;
 
     namespace WorldBVHDetail {
-        // What a leaf test needs of one slot's object, copied from it whenever it changes (applied
-        // by Update()), stored in slot order next to the tree so that a test reads one cache line
-        // instead of the object, its Transform and its volume: the volume's plain shape, and the
-        // filtered values, refreshed at once by RefreshFilters: the active flag and the layer as
-        // one mask (0 when inactive) and the world ID for tie-breaking. The ignore list compares
-        // the object pointer.
+        // What a leaf test needs of one slot's object, in one cache line, stored in slot order: the
+        // volume's plain shape (copied by Update()) and the filtered values (copied at once by
+        // RefreshFilters). The ignore list compares the object pointer.
         struct alignas(64) SlotShape {
             PlainShape shape;
             GameObject* object = nullptr;  // nullptr for padding or removed
@@ -68,6 +43,17 @@ namespace NCL::CSC8503 {
         };
     }
 
+    // Where an object lives (its Tracking entry, by the object's world handle, as Jolt's broad
+    // phase tracks bodies; the object never sees it): Main, a slot of the tree built over every
+    // object at the last full rebuild; Delta, a slot of a small second tree over the objects added
+    // or changed out of Always or Parked since; Always, objects without a finite box, tested by
+    // every ray; Parked, objects without a volume. Update() refits the dirty main slots, rebuilds
+    // the delta tree, and rebuilds everything when the main tree has degraded (SAH cost past 1.6x
+    // its build's) or too much lives outside it (delta past max(64, n/16) objects, removed slots
+    // past n/4).
+    //
+    // Threads: the queries are const and touch nothing shared; Update() must not run while
+    // another thread queries (GameWorld serialises its lazy updates with a mutex).
     class WorldBVH {
     public:
         struct Stats {
@@ -114,10 +100,9 @@ namespace NCL::CSC8503 {
         void All(const Ray& r, const RaycastSettings& settings, std::vector<RayCollision>& hits) const;
         // Closest for each of up to PacketRays rays, all valid, at once: one traversal for the
         // packet when the rays are coherent (the same direction signs, within 0.05 rad of each
-        // other), else one at a time; the answers are Closest's bit for bit either way
-        // (WorldBVHPacket.inl). hit[i] is 1 or 0; out[i] is written only on a hit.
-        // `interleave`: rays that are not coherent walk interleaved (InterleavedQuery.inl) rather
-        // than one after the other; a batch takes it once from InterleaveBatches().
+        // other), else one walk per ray, interleaved when `interleave` (InterleavedQuery.inl); the
+        // answers are Closest's bit for bit either way. hit[i] is 1 or 0; out[i] is written only on
+        // a hit. A batch takes `interleave` once from InterleaveBatches().
         static constexpr size_t PacketRays = 16;
         void ClosestPacket(std::span<const Ray> rays, const RaycastSettings& settings, bool interleave,
                            RayCollision* out, uint8_t* hit) const;
