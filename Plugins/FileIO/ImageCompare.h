@@ -1,26 +1,8 @@
 #pragma once
-// Golden-image comparison, as a library (moved here from tests/Game/GoldenCompare.h, which keeps
-// the GoogleTest side: writing the failure pictures and reporting): the renderer's golden tests
-// and the demo's `expect image` use the same comparison.
-// Golden-image comparison, for the renderer's fixed scenes and the demo's pictures alike. Pass on
-// an exact hash match of the decoded RGBA; otherwise by the tolerance of the driver that drew it:
-//  - Mesa llvmpipe (the goldens' driver): at most 0.05% of pixels differ by more than 2 in any
-//    channel;
-//  - any other driver (softpipe, a GPU): per region. Every 6 x 6 pixel window, at every position,
-//    has its mean R, G and B within 62 (of 255) of the golden's. A global count cannot tell a
-//    driver from a missing picture element: the selected object, the debug ray and the cursor
-//    change only 0.105%, 0.25% and 0.057% of the pixels of the plain scene (242, 576 and 132 of
-//    640 x 360), far less than another driver does (softpipe has no MSAA: 5% of the pixels of
-//    demo-sight.png differ by more than 32, 40% of some 32 x 32 tiles, along every edge and
-//    glyph), so the old "2% of pixels by more than 32" passed a picture without them. A window's
-//    mean averages edge noise away and keeps a small solid change. Measured at 640 x 360:
-//    softpipe's worst window against the llvmpipe goldens is 50.3 (demo-side, in the help text;
-//    text 46.7, demo-sight 42.0, cursor 24.4, debug_ray 19.1, default_scene 13.8); the smallest
-//    golden-vs-golden one is 77.4 (cursor vs default_scene; the debug ray 125, the selected cube
-//    205). 62 leaves 1.23x above softpipe and 1.25x below the cursor (GoldenPairTests holds every
-//    pair to 1.2x).
-// What a picture must show is checked apart, by region, on every driver (GoldenRegions.h).
-// NCL_UPDATE_GOLDENS=1 asks for goldens to be rewritten; under CI=true that is refused.
+// Golden-image comparison, for the renderer's golden tests and the demo's `expect image`: an exact
+// hash of the decoded RGBA, else the drawing driver's tolerance: on llvmpipe (the goldens' driver)
+// at most 0.05% of pixels off by more than 2; elsewhere every 6 x 6 window's mean R, G, B within
+// 62 of the golden's (why 62: docs/rendering.md). NCL_UPDATE_GOLDENS=1 rewrites; not under CI=true.
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>

@@ -1,9 +1,6 @@
 #pragma once
-// Image input through stb_image, always converted to 8-bit RGBA with row 0 at the top. For
-// golden-image comparisons and textures. PNG only: the project's images are all PNG, and every
-// other stb_image decoder is attack surface for hostile files (tests/fuzz/). Images wider or
-// taller than MaxDecodedImageSide, or of more than MaxDecodedImagePixels, are refused from their
-// header, before any pixel memory is allocated.
+// PNG input through stb_image (no other decoder: less attack surface), as 8-bit RGBA, row 0 at the
+// top. Images past MaxDecodedImageSide or MaxDecodedImagePixels are refused from their header.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>

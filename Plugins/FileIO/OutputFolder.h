@@ -1,20 +1,9 @@
 #pragma once
-// The output folder of a run (the demo's --out) as one open directory descriptor: every file and
-// sub-folder the run writes is created relative to it (openat, mkdirat, renameat), so that what
-// the folder already holds cannot redirect a write elsewhere.
-//   - No link is followed inside the folder: openat2(RESOLVE_BENEATH | RESOLVE_NO_SYMLINKS) where
-//     the kernel has it (Linux 5.6+), else one component at a time with O_NOFOLLOW. A name that
-//     passes through a symbolic link is an error naming that component. (The folder's own path,
-//     as the user gave it, is resolved normally: `--out` may itself be a link to a folder.)
-//   - Every file appears by atomic replacement of its name, through a PendingFile (a new file
-//     under a short temporary name, written, fsync'd, renamed over the name). Whatever sat at the
-//     name before (a file, a symbolic or hard link, a FIFO) is replaced and what it pointed to is
-//     never opened; a folder, a device or a socket at the name is refused.
-//   - Before each write the folder is checked to be still where it was (not removed: link count
-//     0; not moved or replaced: the path's device and inode); if not, the write fails and nothing
-//     is re-created.
-//   - Lock() takes an exclusive flock on LockFileName in the folder for the object's lifetime.
-// Messages name the path as the user would type it: "<folder>/<name>: <what>: <reason>".
+// A run's output folder (--out) as one directory descriptor; everything is written relative to it.
+// No link inside it is followed (openat2 RESOLVE_BENEATH | RESOLVE_NO_SYMLINKS, else O_NOFOLLOW a
+// component at a time); each file appears by renaming a PendingFile over its name, never opening
+// what sat there; a folder moved or removed fails the next write; Lock() holds a flock. Messages
+// read "<folder>/<name>: <what>: <reason>" (details: docs/robustness.md).
 #include <sys/types.h>
 
 #include <cstddef>

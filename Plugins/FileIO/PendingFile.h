@@ -12,10 +12,8 @@
 #include "Status.h"
 
 namespace NCL::Rendering {
-    // A file being written under a temporary name (TemporaryName, O_EXCL, mode 0666 less the
-    // umask) in the folder that will hold it: nothing appears at its name until Commit, which
-    // fsyncs it and renames it over the name, and a file never committed (an error, an early
-    // return, a run stopped part-way) is removed when the object goes.
+    // A file written under a temporary name (O_EXCL, 0666 less the umask) in its folder: Commit
+    // fsyncs and renames it over the name; one never committed is removed when the object goes.
     class PendingFile {
     public:
         // Asked after a step fails whether the folder went away; a failed status replaces the
@@ -27,10 +25,8 @@ namespace NCL::Rendering {
         PendingFile(const PendingFile&) = delete;
         PendingFile& operator=(const PendingFile&) = delete;
 
-        // Creates the temporary in the folder open as `folderFd`, to be renamed to `leaf` (one
-        // path component) there. Takes `folderFd` in every case: it is closed on failure, on
-        // Commit and on Discard. `shown` names the file in messages ("<shown>: cannot create
-        // temporary file: <reason>"); `append` opens it O_APPEND. Discards what was begun before.
+        // Creates the temporary in folder `folderFd` (always taken over: closed on failure, Commit
+        // or Discard), to become `leaf` there; `shown` names it in messages; `append`: O_APPEND.
         Status Begin(int folderFd, std::string_view leaf, std::string shown, bool append = false,
                      FolderCheck folderCheck = {});
 

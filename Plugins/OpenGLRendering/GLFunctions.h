@@ -1,12 +1,7 @@
 #pragma once
-// The GL entry points this renderer uses, loaded at run time through the active context's
-// GetProcAddress (eglGetProcAddress or OSMesaGetProcAddress) into one table of function pointers,
-// in the manner of sokol_gfx.h. No GL symbol is linked: <GL/glcorearb.h> supplies only types,
-// enums and PFN typedefs because GL_GLEXT_PROTOTYPES stays undefined.
-//
-// To use another function, add one X(...) line below: it becomes a member of GLFunctions named
-// exactly as in the GL reference (gl.glClear(...)), and loading fails with its name if a driver
-// lacks it. Optional entries (NCL_GL_OPTIONAL_FUNCTIONS) may stay null: test before calling.
+// The GL entry points this renderer uses, one X-macro table loaded through the context's
+// GetProcAddress; no GL symbol is linked. Add a function with one X(...) line (gl.glClear(...));
+// loading fails naming a missing one. Optional entries may stay null: test before calling.
 #ifdef GL_GLEXT_PROTOTYPES
 #undef GL_GLEXT_PROTOTYPES
 #endif

@@ -1,28 +1,9 @@
 #pragma once
-// Off-screen OpenGL contexts without a window system: one small interface, three backends.
-//
-//   egl-device       EGL_EXT_platform_device: a GPU through its EGL device (NVIDIA, Mesa DRM).
-//                    Hardware devices are tried first; a software device (Mesa's llvmpipe, which
-//                    advertises EGL_MESA_device_software) only when no hardware device works.
-//   egl-surfaceless  EGL_MESA_platform_surfaceless: Mesa without a display (GPU or llvmpipe).
-//   osmesa           Mesa's off-screen library (llvmpipe on the CPU), OSMesaCreateContextAttribs.
-//   auto             egl-device, then egl-surfaceless, then osmesa: the first that works.
-//
-// Choosing the backend (the MuJoCo MUJOCO_GL / VTK convention):
-//   1. a name the caller passes explicitly (e.g. from --gl=osmesa) is used as given;
-//   2. when the caller passes "auto" (or nothing), the environment variable NCL_GL, if set and
-//      non-empty, replaces it; its value must be one of the names above;
-//   3. otherwise "auto".
-// An unknown name, on the command line or in NCL_GL, is an error that lists the valid names.
-//
-// libEGL.so.1 and libOSMesa.so.8 are opened with dlopen when a backend is tried, never linked, so
-// one binary runs where only one of them is installed and OSMesa's exported gl* symbols never meet
-// GLVND's at link time. GL functions come from the backend's GetProcAddress (see GLFunctions.h).
-//
-// Every context asks for a 4.5 core profile, falling back to 4.3, 4.1 and 3.3 core; a context
-// below 3.3 is refused. It has no default framebuffer worth drawing to: render into an
-// OffscreenFramebuffer. Contexts are created current on the calling thread; with more than one
-// context in a process, call MakeCurrent before using another one.
+// Off-screen OpenGL contexts without a window system: egl-device (hardware devices before a
+// software one), egl-surfaceless, osmesa, or auto (the first of them that works). An explicit name
+// wins; with "auto", a non-empty NCL_GL replaces it; an unknown name is an error listing the valid
+// ones. The libraries are dlopen'ed, never linked. A context is core 4.5, else 4.3, 4.1 or 3.3
+// (below is refused), created current on the calling thread; draw into an OffscreenFramebuffer.
 #include <memory>
 #include <optional>
 #include <string>

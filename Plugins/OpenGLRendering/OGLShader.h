@@ -1,16 +1,8 @@
 #pragma once
-// A GLSL program from a vertex, an optional geometry and a fragment shader, loaded from files
-// (Assets/Shaders/) or given as source text.
-//
-// Failures come back as a Status that names the file and line, whatever the driver's log format
-// (Mesa "0:12(7): error: ...", NVIDIA "0(12) : error C0000: ...", the Khronos reference / AMD /
-// Intel "ERROR: 0:12: ..."), one line per message, in the compiler's form:
-//   Assets/Shaders/scene.frag:12:7: error: `colour' undeclared      (Mesa gives the column)
-//   Assets/Shaders/scene.frag:12: error C1008: undefined variable   (NVIDIA, reference: no column)
-// A file that cannot be read gives "<path>: <strerror>" ("...: No such file or directory").
-// A link failure gives "<vertex> + [<geometry> + ]<fragment>: link failed" and the log, one
-// message a line. Nothing is asserted and no exception escapes. On any failure the program held
-// before is kept (an empty shader stays empty, Program() == 0).
+// A GLSL program from vertex, optional geometry and fragment shaders, from files or source text.
+// Failures are Statuses naming file and line whatever the driver's log format
+// ("scene.frag:12:7: error: ..."), "<path>: <strerror>" for an unreadable file, or
+// "<vertex> + <fragment>: link failed" and the log; the program held before is kept.
 #include <filesystem>
 #include <span>
 #include <string>
