@@ -38,9 +38,7 @@ if(TARGET GameTechRenderer AND TARGET CSC8503Script)
     find_package(pugixml REQUIRED)   # --junit (Debian: libpugixml-dev)
     add_library(CSC8503Demo STATIC
         Demo/DemoMessages.cpp
-        Demo/DemoObserve.cpp
         Demo/DemoOptions.cpp
-        Demo/DemoRun.cpp
         Demo/DemoScene.cpp
         Demo/EventLog.cpp
         Demo/Expectations.cpp
@@ -51,8 +49,15 @@ if(TARGET GameTechRenderer AND TARGET CSC8503Script)
         Demo/ReportPage.cpp
         Demo/RunRecord.cpp
         Demo/RunWriters.cpp
+        Demo/Session/RunDemo.cpp
+        Demo/Session/SessionObserve.cpp
+        Demo/Session/SessionPlay.cpp
+        Demo/Session/SessionRecords.cpp
+        Demo/Session/SessionSetup.cpp
     )
-    target_include_directories(CSC8503Demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Demo)
+    # Demo/Session (DemoSession, the run's internals) is private: users see DemoRun.h.
+    target_include_directories(CSC8503Demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Demo
+                               PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/Demo/Session)
     target_link_libraries(CSC8503Demo PUBLIC CSC8503Game CSC8503Records CSC8503Script GameTechRenderer OpenGLRendering
         NCLVideo CLI11::CLI11 PRIVATE pugixml ncl_warnings)
 

@@ -27,9 +27,9 @@ int main(int argc, char** argv) {
     }
     NCL::CSC8503::InstallDemoSignalHandlers();
     NCL::CSC8503::DemoOptions options;
-    if (const int code = NCL::CSC8503::ParseDemoOptions(argc, argv, options); code >= 0) {
-        return code;
+    if (const auto code = NCL::CSC8503::ParseDemoOptions(argc, argv, options)) {
+        return NCL::CSC8503::ExitStatus(*code);
     }
     options.stdoutClosed = stdoutClosed;
-    return NCL::CSC8503::RunDemo(options);
+    return NCL::CSC8503::ExitStatus(NCL::CSC8503::RunDemo(options));
 }

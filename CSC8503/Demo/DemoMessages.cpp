@@ -28,13 +28,13 @@ void NCL::CSC8503::SayError(const char* format, ...) {
     va_end(args);
 }
 
-int NCL::CSC8503::Fail(int code, const std::string& message) {
+NCL::CSC8503::ExitCode NCL::CSC8503::Fail(ExitCode code, const std::string& message) {
     SayError("%s\n", message.c_str());
     return code;
 }
 
-std::string NCL::CSC8503::Place(const Script& script, const ScriptCommand& c) {
-    return script.fileName + ":" + std::to_string(c.line) + ":" + std::to_string(c.column);
+std::string NCL::CSC8503::Place(const Script& script, const CommandPlace& at) {
+    return script.fileName + ":" + std::to_string(at.line) + ":" + std::to_string(at.column);
 }
 
 void NCL::CSC8503::SetProgressLine(ProgressLine* line) { progress = line; }

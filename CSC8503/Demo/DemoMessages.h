@@ -2,6 +2,7 @@
 // The demo's lines to the user. stdout reports instead of killing: SIGPIPE is ignored, so a
 // closed reader or a full device shows up as an errno, remembered once; the run goes on and ends
 // with exit 4 (RunDemo). Every line first clears the progress line, if one is shown.
+#include "ExitCode.h"
 #include "ProgressLine.h"
 #include "ScriptParser.h"
 
@@ -13,9 +14,9 @@ namespace NCL::CSC8503 {
     // printf to stderr.
     void SayError(const char* format, ...) __attribute__((format(printf, 1, 2)));
     // The message on stderr; returns `code`.
-    int Fail(int code, const std::string& message);
+    ExitCode Fail(ExitCode code, const std::string& message);
     // "script.txt:LINE:COLUMN".
-    std::string Place(const Script& script, const ScriptCommand& c);
+    std::string Place(const Script& script, const CommandPlace& at);
 
     // The progress line to clear before each line (null: none).
     void SetProgressLine(ProgressLine* line);

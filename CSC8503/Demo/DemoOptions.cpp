@@ -12,7 +12,7 @@
 
 using namespace NCL::CSC8503;
 
-int NCL::CSC8503::ParseDemoOptions(int argc, char** argv, DemoOptions& out) {
+std::optional<ExitCode> NCL::CSC8503::ParseDemoOptions(int argc, char** argv, DemoOptions& out) {
     CLI::App app{"Runs the CSC8503 raycasting demo on a script of input and writes PNGs and an event log."};
     app.footer("Exit codes: 0 success; 1 an expect line failed; 2 bad usage or bad script; "
                "3 no GL backend, assets missing/broken or no video encoder; 4 an output could not be written (or the output "
@@ -46,20 +46,20 @@ int NCL::CSC8503::ParseDemoOptions(int argc, char** argv, DemoOptions& out) {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
-        return code == 0 ? ExitSuccess : ExitBadUsage;
+        return code == 0 ? ExitCode::Success : ExitCode::BadUsage;
     }
     if (script->count() > 0 && out.script.empty()) {
         std::fprintf(stderr, "script: the script argument is empty; give a file name, or none for the default script\n");
-        return ExitBadUsage;
+        return ExitCode::BadUsage;
     }
     if (out.outDir.empty()) {
         std::fprintf(stderr, "--out: the output folder name is empty\n");
-        return ExitBadUsage;
+        return ExitCode::BadUsage;
     }
     if (!out.junit.empty()) {
         if (const std::string why = CheckOutputName(out.junit, ".xml"); !why.empty()) {
             std::fprintf(stderr, "--junit: name '%s' %s (it is written inside --out)\n", out.junit.c_str(), why.c_str());
-            return ExitBadUsage;
+            return ExitCode::BadUsage;
         }
     }
     if (!out.video.empty()) {
@@ -67,39 +67,39 @@ int NCL::CSC8503::ParseDemoOptions(int argc, char** argv, DemoOptions& out) {
         if (!format) {
             std::fprintf(stderr, "--video: '%s' has an unknown video extension; use %s\n", out.video.c_str(),
                          Rendering::KnownVideoFormats().c_str());
-            return ExitBadUsage;
+            return ExitCode::BadUsage;
         }
         if (const std::string why = CheckOutputName(out.video, format->extension); !why.empty()) {
             std::fprintf(stderr, "--video: name '%s' %s (it is written inside --out)\n", out.video.c_str(), why.c_str());
-            return ExitBadUsage;
+            return ExitCode::BadUsage;
         }
     } else if (!out.videoEncoder.empty()) {
         std::fprintf(stderr, "--video-encoder: given without --video\n");
-        return ExitBadUsage;
+        return ExitCode::BadUsage;
     }
     if (msaa != "1" && msaa != "4") {
         std::fprintf(stderr, "--msaa: '%s' is not allowed; use 1 (no multisampling) or 4\n", msaa.c_str());
-        return ExitBadUsage;
+        return ExitCode::BadUsage;
     }
     out.msaa = msaa == "1" ? 1 : 4;
     if (out.updateGoldens && std::getenv("CI") && std::string(std::getenv("CI")) == "true") {
         std::fprintf(stderr, "--update-goldens is refused under CI=true: CI compares goldens and never rewrites them\n");
-        return ExitBadUsage;
+        return ExitCode::BadUsage;
     }
     if (!size.empty()) {
         static const std::regex sizePattern("([0-9]{1,5})x([0-9]{1,5})");
         std::smatch m;
         if (!std::regex_match(size, m, sizePattern)) {
             std::fprintf(stderr, "--size: '%s' is not WIDTHxHEIGHT (e.g. 1280x720)\n", size.c_str());
-            return ExitBadUsage;
+            return ExitCode::BadUsage;
         }
         out.width = std::stoi(m[1]);
         out.height = std::stoi(m[2]);
         if (out.width < 1 || out.height < 1 || out.width > 16384 || out.height > 16384) {
             std::fprintf(stderr, "--size: %dx%d is outside 1x1..16384x16384\n", out.width, out.height);
-            return ExitBadUsage;
+            return ExitCode::BadUsage;
         }
         out.sizeGiven = true;
     }
-    return -1;
+    return std::nullopt;
 }

@@ -4,21 +4,12 @@
 //                [--dump-scene FILE] [--assets DIR] [--msaa 1|4] [--no-shader-cache]
 //                [--report] [--junit NAME.xml] [--video NAME.mp4|.webm|.gif] [--video-fps N]
 //                [--video-encoder NAME]
+#include "ExitCode.h"
+
+#include <optional>
 #include <string>
 
 namespace NCL::CSC8503 {
-    // Exit codes, documented in the README and --help.
-    enum ExitCode : int {
-        ExitSuccess = 0,         // the script ran and every expectation held
-        ExitExpectFailed = 1,    // the script ran but an `expect` line did not hold
-        ExitBadUsage = 2,        // bad command line or a bad script (nothing was run)
-        ExitBadEnvironment = 3,  // no GL backend works, or the assets (shaders) are missing or broken
-        ExitIOFailure = 4,       // an output (folder, PNG, log, scene dump, stdout) could not be written,
-                                 // or another run holds the output folder
-        ExitInterrupted = 130,   // stopped by SIGINT after the current frame (128 + 2)
-        ExitTerminated = 143     // stopped by SIGTERM after the current frame (128 + 15)
-    };
-
     struct DemoOptions {
         std::string script;       // empty: the default script in the asset folder
         std::string outDir = "out";
@@ -42,6 +33,7 @@ namespace NCL::CSC8503 {
 
     inline constexpr const char* ReportName = "report.html";
 
-    // Parses argv. Returns -1 to go on, else the exit code to stop with (0 after --help).
-    int ParseDemoOptions(int argc, char** argv, DemoOptions& out);
+    // Parses argv into `out`. Returns std::nullopt to go on, else the exit code to stop with
+    // (Success after --help).
+    std::optional<ExitCode> ParseDemoOptions(int argc, char** argv, DemoOptions& out);
 }

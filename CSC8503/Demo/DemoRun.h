@@ -6,8 +6,8 @@ namespace NCL::CSC8503 {
     // a GL context and the renderer, then plays the script frame by frame through TutorialGame,
     // writing events.jsonl, the screenshots and pick maps, and checking the expectations.
     // Prints each file written and a summary line to stdout, each failure to stderr naming the
-    // place. Returns an ExitCode.
-    int RunDemo(const DemoOptions& options);
+    // place.
+    ExitCode RunDemo(const DemoOptions& options);
 
     // For the executable (not for tests that call RunDemo in-process): SIGPIPE and SIGXFSZ
     // ignored, so a closed stdout or a file size limit is an error the run reports (exit 4);

@@ -10,17 +10,17 @@ using namespace NCL;
 using namespace NCL::CSC8503;
 namespace fs = std::filesystem;
 
-int NCL::CSC8503::LoadDemoScene(const DemoOptions& options, const fs::path& assets,
+std::optional<ExitCode> NCL::CSC8503::LoadDemoScene(const DemoOptions& options, const fs::path& assets,
                                 std::shared_ptr<const SceneDescription>& scene) {
     const bool given = !options.scene.empty();
     const fs::path path = given ? fs::path(options.scene) : (assets / "Scenes" / "default.json").lexically_normal();
     SceneLoadResult loaded = LoadSceneFile(path);
     if (!loaded.Ok()) {
         std::fprintf(stderr, "%s\n", loaded.error.c_str());
-        return given ? ExitBadUsage : ExitBadEnvironment;
+        return given ? ExitCode::BadUsage : ExitCode::BadEnvironment;
     }
     scene = std::make_shared<const SceneDescription>(std::move(loaded.scene));
-    return -1;
+    return std::nullopt;
 }
 
 std::string NCL::CSC8503::DemoSceneDump(const TutorialGame& game, const Maths::Vector2& viewport,

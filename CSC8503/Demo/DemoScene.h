@@ -8,13 +8,14 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace NCL::CSC8503 {
     // The scene of the run: `--scene` when given, else <assets>/Scenes/default.json (the seeded
-    // world of seed 1234 as a file). Returns -1 with `scene` set, else prints why and returns the
-    // exit code: 2 for a bad --scene file (a bad input), 3 for a bad default file (broken assets).
-    int LoadDemoScene(const DemoOptions& options, const std::filesystem::path& assets,
+    // world of seed 1234 as a file). Returns std::nullopt with `scene` set, else prints why and
+    // returns BadUsage for a bad --scene file (a bad input), BadEnvironment for a bad default file.
+    std::optional<ExitCode> LoadDemoScene(const DemoOptions& options, const std::filesystem::path& assets,
                       std::shared_ptr<const SceneDescription>& scene);
 
     // SceneToJson with each object's own colour (not its highlight) and OBJ paths relative to

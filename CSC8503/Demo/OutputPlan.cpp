@@ -9,13 +9,20 @@ using namespace NCL::CSC8503;
 namespace fs = std::filesystem;
 
 namespace {
-    bool IsOutput(const ScriptCommand& c) {
-        return c.type == ScriptCommandType::Screenshot || c.type == ScriptCommandType::Pickmap;
+    // A command that writes a file into --out (screenshot, pickmap): its name and what it is.
+    struct OutputOf {
+        const std::string* file = nullptr;  // null: the command writes nothing
+        const char* what = "";
+    };
+    OutputOf Output(const ScriptCommand& c) {
+        if (const auto* shot = std::get_if<Commands::Screenshot>(&c)) return {&shot->file, "screenshot"};
+        if (const auto* pick = std::get_if<Commands::Pickmap>(&c)) return {&pick->file, "pickmap"};
+        return {};
     }
     std::string Place(const Script& script, const ScriptCommand& c) {
-        return script.fileName + ":" + std::to_string(c.line) + ":" + std::to_string(c.column);
+        const CommandPlace& at = PlaceOf(c);
+        return script.fileName + ":" + std::to_string(at.line) + ":" + std::to_string(at.column);
     }
-    const char* What(const ScriptCommand& c) { return c.type == ScriptCommandType::Pickmap ? "pickmap" : "screenshot"; }
     std::string Formatted(float v) {
         std::string s = std::to_string(v);
         s.erase(s.find_last_not_of('0') + 1);
@@ -32,9 +39,12 @@ namespace {
 std::string NCL::CSC8503::CheckScriptPlan(const Script& script, const std::vector<RunOutput>& runOutputs) {
     std::string problems;
     for (const ScriptCommand& c : script.commands) {
-        if (c.type == ScriptCommandType::Click && c.hasPoint &&
-            (c.point.x >= static_cast<float>(script.windowWidth) || c.point.y >= static_cast<float>(script.windowHeight))) {
-            problems += Place(script, c) + ": click position (" + Formatted(c.point.x) + ", " + Formatted(c.point.y) +
+        const auto* click = std::get_if<Commands::Click>(&c);
+        if (click && click->pixel &&
+            (click->pixel->x >= static_cast<float>(script.windowWidth) ||
+             click->pixel->y >= static_cast<float>(script.windowHeight))) {
+            problems += Place(script, c) + ": click position (" + Formatted(click->pixel->x) + ", " +
+                        Formatted(click->pixel->y) +
                         ") is not a pixel of the " + std::to_string(script.windowWidth) + "x" +
                         std::to_string(script.windowHeight) + " window (x 0 to " +
                         std::to_string(script.windowWidth - 1) + ", y 0 to " + std::to_string(script.windowHeight - 1) +
@@ -52,9 +62,9 @@ std::string NCL::CSC8503::CheckScriptPlan(const Script& script, const std::vecto
         planned.push_back({r.name, r.option + ": name '" + r.name + "' ", r.option});
     }
     for (const ScriptCommand& c : script.commands) {
-        if (IsOutput(c)) {
-            planned.push_back({c.name, Place(script, c) + ": " + What(c) + " name '" + c.name + "' ",
-                               "line " + std::to_string(c.line)});
+        if (const OutputOf o = Output(c); o.file) {
+            planned.push_back({*o.file, Place(script, c) + ": " + o.what + " name '" + *o.file + "' ",
+                               "line " + std::to_string(PlaceOf(c).line)});
         }
     }
     std::map<std::string, const Planned*> files;    // name -> what writes it
@@ -126,8 +136,8 @@ std::string NCL::CSC8503::ResolveSceneDump(const std::string& dump, const std::s
         return head + "is the run's lock file";
     }
     for (const ScriptCommand& c : script.commands) {
-        if (IsOutput(c) && ownOutput(c.name)) {
-            return head + "is the run's own " + What(c) + " '" + c.name + "' (" + Place(script, c) + ")";
+        if (const OutputOf o = Output(c); o.file && ownOutput(*o.file)) {
+            return head + "is the run's own " + o.what + " '" + *o.file + "' (" + Place(script, c) + ")";
         }
     }
     for (const RunOutput& r : runOutputs) {
@@ -150,9 +160,10 @@ std::string NCL::CSC8503::CheckFolderPlan(const Script& script, const Rendering:
         problems += folder.Display(EventLogName) + ": the event log " + why + "\n";
     }
     for (const ScriptCommand& c : script.commands) {
-        if (!IsOutput(c)) continue;
-        if (const std::string why = folder.CheckName(c.name); !why.empty()) {
-            problems += Place(script, c) + ": " + What(c) + " name '" + c.name + "' " + why + "\n";
+        const OutputOf o = Output(c);
+        if (!o.file) continue;
+        if (const std::string why = folder.CheckName(*o.file); !why.empty()) {
+            problems += Place(script, c) + ": " + o.what + " name '" + *o.file + "' " + why + "\n";
         }
     }
     return problems;

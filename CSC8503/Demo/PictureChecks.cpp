@@ -16,11 +16,11 @@ namespace {
     std::string Quoted(const std::string& name) { return name.empty() ? "nothing" : "'" + name + "'"; }
 }
 
-PictureCheck NCL::CSC8503::CheckImageExpectation(const ScriptCommand& expect, const std::string& scriptFile,
+PictureCheck NCL::CSC8503::CheckImageExpectation(const Commands::ExpectImage& expect, const std::string& scriptFile,
                                                  const Image& frame, const std::string& glRenderer,
                                                  bool updateGoldens) {
     PictureCheck r;
-    const fs::path golden = (fs::path(scriptFile).parent_path() / expect.name).lexically_normal();
+    const fs::path golden = (fs::path(scriptFile).parent_path() / expect.golden).lexically_normal();
     if (updateGoldens) {
         std::error_code ec;
         fs::create_directories(golden.parent_path(), ec);
@@ -33,9 +33,9 @@ PictureCheck NCL::CSC8503::CheckImageExpectation(const ScriptCommand& expect, co
         return r;
     }
     const GoldenCompare::Tolerance tolerance =
-        expect.hasTolerance ? GoldenCompare::Tolerance{expect.tolerance, GoldenCompare::SameDriver.channelTolerance}
-                            : GoldenCompare::ToleranceFor(glRenderer);
-    const std::string stem = fs::path(expect.name).stem().string();
+        expect.tolerance ? GoldenCompare::Tolerance{*expect.tolerance, GoldenCompare::SameDriver.channelTolerance}
+                         : GoldenCompare::ToleranceFor(glRenderer);
+    const std::string stem = fs::path(expect.golden).stem().string();
     Image expected;
     if (Status s = ReadImage(golden, expected); !s) {
         r.why = s.Message() + " (--update-goldens writes it)";
@@ -57,16 +57,16 @@ PictureCheck NCL::CSC8503::CheckImageExpectation(const ScriptCommand& expect, co
     return r;
 }
 
-PictureCheck NCL::CSC8503::CheckPickExpectation(const ScriptCommand& expect, const Image& pickMap,
+PictureCheck NCL::CSC8503::CheckPickExpectation(const Commands::ExpectPick& expect, const Image& pickMap,
                                                 const GameWorld& world) {
     PictureCheck r;
-    const int x = static_cast<int>(expect.point.x);
-    const int y = static_cast<int>(expect.point.y);
+    const int x = expect.x;
+    const int y = expect.y;
     const int id = GameTechRenderer::PickIDAt(pickMap, x, y);
     const GameObject* o = id >= 0 ? world.GetObjectByID(id) : nullptr;
     const std::string actual = o ? o->GetName() : "";
-    r.passed = actual == expect.name;
+    r.passed = actual == expect.object;
     r.why = "the pick map at (" + std::to_string(x) + ", " + std::to_string(y) + ") shows " + Quoted(actual) +
-            ", expected " + Quoted(expect.name);
+            ", expected " + Quoted(expect.object);
     return r;
 }

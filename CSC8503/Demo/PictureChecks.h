@@ -20,16 +20,16 @@ namespace NCL::CSC8503 {
         std::vector<std::pair<std::string, Rendering::Image>> pictures;
     };
 
-    // The golden is `expect.name` relative to the folder of `scriptFile`. Tolerance: the command's
-    // (a fraction of pixels that may differ by more than 2 in a channel) or, without one, the
-    // driver's (GoldenCompare::ToleranceFor(glRenderer)). With `updateGoldens` the frame is
-    // written as the golden instead (compressed as goldens are) and the check passes.
-    PictureCheck CheckImageExpectation(const ScriptCommand& expect, const std::string& scriptFile,
+    // The golden is `expect.golden` relative to the folder of `scriptFile`. Tolerance: the
+    // command's (a fraction of pixels that may differ by more than 2 in a channel) or, without
+    // one, the driver's (GoldenCompare::ToleranceFor(glRenderer)). With `updateGoldens` the frame
+    // is written as the golden instead (compressed as goldens are) and the check passes.
+    PictureCheck CheckImageExpectation(const Commands::ExpectImage& expect, const std::string& scriptFile,
                                        const Rendering::Image& frame, const std::string& glRenderer,
                                        bool updateGoldens);
 
-    // The object whose world ID the pick map shows at (expect.point), by name; "none" is the
-    // background.
-    PictureCheck CheckPickExpectation(const ScriptCommand& expect, const Rendering::Image& pickMap,
+    // The object whose world ID the pick map shows at (expect.x, expect.y), by name; "none" is
+    // the background.
+    PictureCheck CheckPickExpectation(const Commands::ExpectPick& expect, const Rendering::Image& pickMap,
                                       const GameWorld& world);
 }

@@ -14,7 +14,7 @@ namespace NCL::CSC8503 {
         std::string name;        // inside --out: "03-cube-selected.png"
         bool pickmap = false;
         int line = 0;            // the script line that took it
-        std::int64_t frame = 0;  // the frame it shows (0-based)
+        std::int64_t frame = 0;  // the frame it shows (RayEvent::frame's numbering, from 1)
         std::vector<Maths::Vector2> clicks;  // pixels clicked in that frame (top-left origin)
     };
 

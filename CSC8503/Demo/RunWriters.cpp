@@ -19,29 +19,29 @@ std::vector<RunOutput> RunWriters::Planned() const {
     return planned;
 }
 
-int RunWriters::CheckVideo(int width, int height) const {
+std::optional<ExitCode> RunWriters::CheckVideo(int width, int height) const {
     if (options.video.empty()) {
-        return -1;
+        return std::nullopt;
     }
     const VideoFormat& format = *VideoFormatFor(options.video);  // ParseDemoOptions checked the extension
     if (const std::string why = CheckVideoSize(format, width, height); !why.empty()) {
         std::fprintf(stderr, "--video: '%s': %s\n", options.video.c_str(), why.c_str());
-        return ExitBadUsage;
+        return ExitCode::BadUsage;
     }
     if (const std::string why = FindVideoEncoder(format, options.videoEncoder); !why.empty()) {
         std::fprintf(stderr, "--video: '%s': %s\n", options.video.c_str(), why.c_str());
-        return ExitBadEnvironment;
+        return ExitCode::BadEnvironment;
     }
-    return -1;
+    return std::nullopt;
 }
 
-int RunWriters::OpenVideo(OutputFolder& out, int width, int height) {
+std::optional<ExitCode> RunWriters::OpenVideo(OutputFolder& out, int width, int height) {
     if (options.video.empty()) {
-        return -1;
+        return std::nullopt;
     }
     if (Status s = out.BeginFile(options.video, videoFile); !s) {
         std::fprintf(stderr, "--video: %s\n", s.Message().c_str());
-        return ExitIOFailure;
+        return ExitCode::IOFailure;
     }
     VideoSettings settings;
     settings.width = width;
@@ -52,10 +52,10 @@ int RunWriters::OpenVideo(OutputFolder& out, int width, int height) {
     if (Status s = VideoEncoder::Open(videoFile, *VideoFormatFor(options.video), settings, video, failure); !s) {
         videoFile.Discard();
         std::fprintf(stderr, "--video: %s\n", s.Message().c_str());
-        return failure == VideoEncoder::Failure::Write ? ExitIOFailure : ExitBadEnvironment;
+        return failure == VideoEncoder::Failure::Write ? ExitCode::IOFailure : ExitCode::BadEnvironment;
     }
     record.video = options.video;
-    return -1;
+    return std::nullopt;
 }
 
 Status RunWriters::Finish(OutputFolder& out, std::vector<std::string>& written) {

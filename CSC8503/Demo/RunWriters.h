@@ -13,6 +13,7 @@
 #include "VideoEncoder.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,10 +24,10 @@ namespace NCL::CSC8503 {
 
         // --report, --junit and --video as names inside --out.
         std::vector<RunOutput> Planned() const;
-        // Before anything is written: the video's size (exit 2) and encoder (exit 3). -1 when fine.
-        int CheckVideo(int width, int height) const;
-        // Starts the video in `out` (its encoder opened, its header written). -1 or the exit code.
-        int OpenVideo(Rendering::OutputFolder& out, int width, int height);
+        // Before anything is written: the video's size (BadUsage) and encoder (BadEnvironment).
+        std::optional<ExitCode> CheckVideo(int width, int height) const;
+        // Starts the video in `out` (its encoder opened, its header written); the exit code on failure.
+        std::optional<ExitCode> OpenVideo(Rendering::OutputFolder& out, int width, int height);
         bool WantsEveryFrame() const { return video != nullptr; }
         Rendering::Status AddFrame(const Rendering::Image& frame) { return video->AddFrame(frame); }
 

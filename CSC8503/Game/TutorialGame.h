@@ -65,6 +65,7 @@ namespace NCL::CSC8503 {
         const MaskChoice& GetMouseMask() const;
         // Empty when every asset loaded; else the reason (path and error) for what is missing.
         const std::string& MissingAssets() const { return missingAssets; }
+        // The frame number: UpdateGame counts from 1 and stamps it on every RayEvent of its frame.
         int GetFrame() const { return frame; }
         // The object's own colour, without the selection or sight highlight (what a dump writes).
         Maths::Vector4 BaseColour(const GameObject& o) const;
@@ -123,7 +124,7 @@ namespace NCL::CSC8503 {
         std::string torusPath;
         std::shared_ptr<const TriangleMesh> torusMesh;
         std::string missingAssets;
-        int frame = 0;
+        int frame = 0;  // the current (latest) UpdateGame, from 1; 0 before the first
         bool inSelectionMode = false;
         size_t maskIndex = 0;
 

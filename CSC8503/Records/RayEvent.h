@@ -11,7 +11,8 @@ namespace NCL::CSC8503 {
     struct RayEvent {
         enum class Source { Mouse, Sight };
 
-        int frame = 0;
+        int frame = 0;  // the game update that cast it, from 1 (TutorialGame::GetFrame); the demo's
+                        // one frame numbering: events.jsonl, the report and JUnit
         Source source = Source::Mouse;
         Maths::Vector2 mousePixel;  // Source::Mouse only: the pixel clicked (top-left origin)
         Ray ray;

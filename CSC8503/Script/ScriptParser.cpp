@@ -8,11 +8,15 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <exception>
 #include <memory>
 #include <new>
+#include <optional>
 #include <span>
 #include <unordered_map>
+#include <utility>
+#include <variant>
 
 using namespace NCL;
 using namespace NCL::CSC8503;
@@ -21,24 +25,38 @@ using namespace NCL::Maths;
 namespace {
     using Args = std::span<const ScriptToken>;
 
-    constexpr std::string_view commandNames[] = {
-        "window", "camera", "mouse", "move", "press", "release", "tap", "hold",
-        "click", "wheel", "wait", "screenshot", "pickmap", "expect",
-    };
-    constexpr ScriptCommandType commandTypes[] = {
-        ScriptCommandType::Window, ScriptCommandType::Camera, ScriptCommandType::Mouse,
-        ScriptCommandType::Move, ScriptCommandType::Press, ScriptCommandType::Release,
-        ScriptCommandType::Tap, ScriptCommandType::Hold, ScriptCommandType::Click,
-        ScriptCommandType::Wheel, ScriptCommandType::Wait, ScriptCommandType::Screenshot,
-        ScriptCommandType::Pickmap, ScriptCommandType::ExpectSelected,   // "expect": form decides
-    };
-    static_assert(std::size(commandNames) == std::size(commandTypes));
+    // The first word of every command ("window" ... "expect"), in ScriptCommandKeywords' order.
+    const std::vector<std::string_view>& CommandHeads() {
+        static const std::vector<std::string_view> heads = [] {
+            std::vector<std::string_view> h;
+            for (const std::string_view k : ScriptCommandKeywords) {
+                const std::string_view head = k.substr(0, k.find(' '));
+                if (h.empty() || h.back() != head) h.push_back(head);
+            }
+            return h;
+        }();
+        return heads;
+    }
 
-    constexpr std::string_view expectNames[] = {"selected", "hit", "distance", "sees", "image", "pick"};
-    constexpr ScriptCommandType expectTypes[] = {
-        ScriptCommandType::ExpectSelected, ScriptCommandType::ExpectHit, ScriptCommandType::ExpectDistance,
-        ScriptCommandType::ExpectSees,     ScriptCommandType::ExpectImage, ScriptCommandType::ExpectPick,
-    };
+    // The second words of the `expect` forms ("selected" ... "pick"), in the same order.
+    const std::vector<std::string_view>& ExpectForms() {
+        static const std::vector<std::string_view> forms = [] {
+            std::vector<std::string_view> f;
+            for (const std::string_view k : ScriptCommandKeywords) {
+                if (k.starts_with("expect ")) f.push_back(k.substr(7));
+            }
+            return f;
+        }();
+        return forms;
+    }
+
+    // A default-made command of the alternative whose keyword is `keyword`, or std::nullopt.
+    template <std::size_t... I>
+    std::optional<ScriptCommand> MakeCommand(std::string_view keyword, std::index_sequence<I...>) {
+        std::optional<ScriptCommand> made;
+        ((ScriptCommandKeywords[I] == keyword ? (made.emplace(std::in_place_index<I>), true) : false) || ...);
+        return made;
+    }
 
     std::string DidYouMean(std::string_view word, std::span<const std::string_view> candidates) {
         if (const auto near = ClosestName(word, candidates)) {
@@ -69,7 +87,28 @@ namespace {
         void Error(int line, int column, std::string message);
         void ParseLine(std::string_view line);
         void ParseCommand(const std::vector<ScriptToken>& tokens);
-        bool ParseArguments(ScriptCommand& c, const ScriptToken& head, Args args);
+        // The arguments of one command, one overload per alternative; false after an error.
+        bool Parse(Commands::Window& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::Camera& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::Mouse& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::Move& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::Press& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::Release& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::Tap& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::Hold& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::Click& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::Wheel& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::Wait& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::Screenshot& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::Pickmap& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::ExpectSelected& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::ExpectHit& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::ExpectDistance& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::ExpectSees& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::ExpectImage& c, const ScriptToken& head, Args a);
+        bool Parse(Commands::ExpectPick& c, const ScriptToken& head, Args a);
+        // NAME or none, the only argument of an `expect` form: `object` empty for none.
+        bool ObjectName(const ScriptToken& head, Args a, std::string_view keyword, std::string& object);
 
         bool Count(const ScriptToken& head, Args args, std::size_t n, std::string_view label,
                    std::string_view usage);
@@ -190,15 +229,11 @@ namespace {
         const bool first = !sawCommand;
         sawCommand = true;
 
-        std::size_t index = std::size(commandNames);
-        for (std::size_t i = 0; i < std::size(commandNames); ++i) {
-            if (EqualsIgnoreCase(commandNames[i], head.text)) {
-                index = i;
-                break;
-            }
-        }
-        if (index == std::size(commandNames)) {
-            Error(lineNo, head.column, "unknown command " + QuoteToken(head.text) + DidYouMean(head.text, commandNames));
+        const std::vector<std::string_view>& heads = CommandHeads();
+        const auto known = std::find_if(heads.begin(), heads.end(),
+                                        [&](std::string_view h) { return EqualsIgnoreCase(h, head.text); });
+        if (known == heads.end()) {
+            Error(lineNo, head.column, "unknown command " + QuoteToken(head.text) + DidYouMean(head.text, heads));
             return;
         }
         if (result.script.commands.size() >= ScriptLimits::MaxCommands) {
@@ -208,167 +243,211 @@ namespace {
             return;
         }
 
-        ScriptCommand c;
-        c.type = commandTypes[index];
-        c.line = lineNo;
-        c.column = head.column;
         Args args(line.data() + 1, line.size() - 1);
-
-        if (c.type == ScriptCommandType::Window && !first) {
-            Error(lineNo, head.column, "'window' must be the first command in the script");
-            return;
-        }
-        if (commandNames[index] == "expect") {
+        std::string keyword(*known);
+        if (keyword == "expect") {
+            const std::vector<std::string_view>& forms = ExpectForms();
             if (args.empty()) {
                 Error(lineNo, head.column, "'expect' needs what to check: selected, hit, distance, sees, image or pick");
                 return;
             }
             const ScriptToken& form = args.front();
-            std::size_t e = std::size(expectNames);
-            for (std::size_t i = 0; i < std::size(expectNames); ++i) {
-                if (EqualsIgnoreCase(expectNames[i], form.text)) {
-                    e = i;
-                    break;
-                }
-            }
-            if (e == std::size(expectNames)) {
-                Error(lineNo, form.column, "unknown expectation " + QuoteToken(form.text) +
-                                           DidYouMean(form.text, expectNames));
+            const auto f = std::find_if(forms.begin(), forms.end(),
+                                        [&](std::string_view name) { return EqualsIgnoreCase(name, form.text); });
+            if (f == forms.end()) {
+                Error(lineNo, form.column, "unknown expectation " + QuoteToken(form.text) + DidYouMean(form.text, forms));
                 return;
             }
-            c.type = expectTypes[e];
+            keyword += " " + std::string(*f);
             args = args.subspan(1);
         }
-        if (ParseArguments(c, head, args)) {
-            result.script.commands.push_back(std::move(c));
+        std::optional<ScriptCommand> c =
+            MakeCommand(keyword, std::make_index_sequence<std::variant_size_v<ScriptCommand>>());
+        if (!c) {
+            Error(lineNo, head.column, "unknown command " + QuoteToken(head.text));
+            return;
+        }
+        if (std::holds_alternative<Commands::Window>(*c) && !first) {
+            Error(lineNo, head.column, "'window' must be the first command in the script");
+            return;
+        }
+        const bool parsed = std::visit([&](auto& command) {
+            command.line = lineNo;
+            command.column = head.column;
+            return Parse(command, head, args);
+        }, *c);
+        if (parsed) {
+            result.script.commands.push_back(std::move(*c));
         }
     }
 
-    bool Parser::ParseArguments(ScriptCommand& c, const ScriptToken& head, Args a) {
-        switch (c.type) {
-            case ScriptCommandType::Window: {
-                std::int64_t w = 0, h = 0;
-                if (!Count(head, a, 2, "window", "W H") ||
-                    !Integer(a[0], "window width", 1, ScriptLimits::MaxWindowSide, w) ||
-                    !Integer(a[1], "window height", 1, ScriptLimits::MaxWindowSide, h)) {
-                    return false;
-                }
-                c.width = static_cast<int>(w);
-                c.height = static_cast<int>(h);
-                windowWidth = c.width;
-                windowHeight = c.height;
-                result.script.windowFromScript = true;
-                return true;
-            }
-            case ScriptCommandType::Camera: {
-                if (!Count(head, a, 5, "camera", "X Y Z PITCH YAW") ||
-                    !Float(a[0], "camera x", c.position.x) || !Float(a[1], "camera y", c.position.y) ||
-                    !Float(a[2], "camera z", c.position.z) || !Float(a[3], "camera pitch", c.pitch) ||
-                    !Float(a[4], "camera yaw", c.yaw)) {
-                    return false;
-                }
-                if (c.pitch < -ScriptLimits::MaxPitch || c.pitch > ScriptLimits::MaxPitch) {
-                    Error(lineNo, a[3].column, "camera pitch " + QuoteToken(a[3].text) + " is out of range (-90 to 90)");
-                    return false;
-                }
-                return true;
-            }
-            case ScriptCommandType::Mouse:
-                c.hasPoint = true;
-                return Count(head, a, 2, "mouse", "X Y") && Point(a[0], a[1], "mouse", c.point);
-            case ScriptCommandType::Move:
-                return Count(head, a, 2, "move", "DX DY") && Float(a[0], "move dx", c.point.x) &&
-                       Float(a[1], "move dy", c.point.y) && AddFrames(head, 1);
-            case ScriptCommandType::Press:
-                return Count(head, a, 1, "press", "KEY") && Key(a[0], c.key);
-            case ScriptCommandType::Release:
-                return Count(head, a, 1, "release", "KEY") && Key(a[0], c.key);
-            case ScriptCommandType::Tap:
-                return Count(head, a, 1, "tap", "KEY") && Key(a[0], c.key) && AddFrames(head, 1);
-            case ScriptCommandType::Hold:
-                return Count(head, a, 2, "hold", "KEY FRAMES") && Key(a[0], c.key) && FrameCount(a[1], c.frames) &&
-                       AddFrames(head, c.frames);
-            case ScriptCommandType::Click:
-                if (a.size() != 1 && a.size() != 3) {
-                    const int column = a.size() > 3 ? a[3].column : (a.size() == 2 ? a[1].column : head.column);
-                    Error(lineNo, column, "'click' takes 1 or 3 arguments (BUTTON [X Y]), got " + std::to_string(a.size()));
-                    return false;
-                }
-                if (!Button(a[0], c.button)) {
-                    return false;
-                }
-                if (a.size() == 3) {
-                    c.hasPoint = true;
-                    if (!Point(a[1], a[2], "click", c.point)) {
-                        return false;
-                    }
-                }
-                return AddFrames(head, 1);
-            case ScriptCommandType::Wheel: {
-                std::int64_t n = 0;
-                if (!Count(head, a, 1, "wheel", "N") ||
-                    !Integer(a[0], "wheel notches", -ScriptLimits::MaxWheel, ScriptLimits::MaxWheel, n)) {
-                    return false;
-                }
-                if (n == 0) {
-                    Error(lineNo, a[0].column, "wheel notches must not be 0");
-                    return false;
-                }
-                c.wheel = static_cast<int>(n);
-                return AddFrames(head, 1);
-            }
-            case ScriptCommandType::Wait:
-                return Count(head, a, 1, "wait", "FRAMES") && FrameCount(a[0], c.frames) && AddFrames(head, c.frames);
-            case ScriptCommandType::Screenshot:
-                return Count(head, a, 1, "screenshot", "NAME.png") && OutputName(a[0], "screenshot", c.name);
-            case ScriptCommandType::Pickmap:
-                return Count(head, a, 1, "pickmap", "NAME.png") && OutputName(a[0], "pickmap", c.name);
-            case ScriptCommandType::ExpectSelected:
-            case ScriptCommandType::ExpectHit:
-            case ScriptCommandType::ExpectSees:
-            case ScriptCommandType::ExpectPick: {
-                const bool pick = c.type == ScriptCommandType::ExpectPick;
-                if (!Count(head, a, pick ? 3 : 1, ScriptCommandName(c.type), pick ? "X Y NAME or none" : "NAME or none")) {
-                    return false;
-                }
-                std::int64_t x = 0, y = 0;   // a pixel of the window
-                if (pick && !(Integer(a[0], "pick x", 0, windowWidth - 1, x) && Integer(a[1], "pick y", 0, windowHeight - 1, y))) return false;
-                c.point = Vector2(static_cast<float>(x), static_cast<float>(y));
-                c.name = EqualsIgnoreCase(a.back().text, "none") ? std::string() : std::string(a.back().text);
-                return true;
-            }
-            case ScriptCommandType::ExpectImage: {
-                if (a.empty() || a.size() > 2) {
-                    return Count(head, a, 1, "expect image", "GOLDEN.png [TOLERANCE]");
-                }
-                c.name = std::string(a[0].text);
-                if (c.name.size() < 5 || c.name.compare(c.name.size() - 4, 4, ".png") != 0) {
-                    Error(lineNo, a[0].column, "golden " + QuoteToken(a[0].text) + " must be a .png file");
-                    return false;
-                }
-                c.hasTolerance = a.size() == 2;
-                if (c.hasTolerance && !Float(a[1], "tolerance", c.tolerance)) return false;
-                if (c.tolerance < 0.0f || c.tolerance > 1.0f) {
-                    Error(lineNo, a[1].column, "tolerance " + QuoteToken(a[1].text) + " must be a fraction from 0 to 1");
-                }
-                return c.tolerance >= 0.0f && c.tolerance <= 1.0f;
-            }
-            case ScriptCommandType::ExpectDistance:
-                if (!Count(head, a, 2, "expect distance", "D TOLERANCE") || !Float(a[0], "distance", c.distance) ||
-                    !Float(a[1], "tolerance", c.tolerance)) {
-                    return false;
-                }
-                if (c.distance < 0.0f) {
-                    Error(lineNo, a[0].column, "distance " + QuoteToken(a[0].text) + " must not be negative");
-                    return false;
-                }
-                if (c.tolerance < 0.0f) {
-                    Error(lineNo, a[1].column, "tolerance " + QuoteToken(a[1].text) + " must not be negative");
-                    return false;
-                }
-                return true;
+    bool Parser::Parse(Commands::Window& c, const ScriptToken& head, Args a) {
+        std::int64_t w = 0, h = 0;
+        if (!Count(head, a, 2, "window", "W H") ||
+            !Integer(a[0], "window width", 1, ScriptLimits::MaxWindowSide, w) ||
+            !Integer(a[1], "window height", 1, ScriptLimits::MaxWindowSide, h)) {
+            return false;
         }
-        return false;
+        c.width = static_cast<int>(w);
+        c.height = static_cast<int>(h);
+        windowWidth = c.width;
+        windowHeight = c.height;
+        result.script.windowFromScript = true;
+        return true;
+    }
+
+    bool Parser::Parse(Commands::Camera& c, const ScriptToken& head, Args a) {
+        if (!Count(head, a, 5, "camera", "X Y Z PITCH YAW") ||
+            !Float(a[0], "camera x", c.position.x) || !Float(a[1], "camera y", c.position.y) ||
+            !Float(a[2], "camera z", c.position.z) || !Float(a[3], "camera pitch", c.pitch) ||
+            !Float(a[4], "camera yaw", c.yaw)) {
+            return false;
+        }
+        if (c.pitch < -ScriptLimits::MaxPitch || c.pitch > ScriptLimits::MaxPitch) {
+            Error(lineNo, a[3].column, "camera pitch " + QuoteToken(a[3].text) + " is out of range (-90 to 90)");
+            return false;
+        }
+        return true;
+    }
+
+    bool Parser::Parse(Commands::Mouse& c, const ScriptToken& head, Args a) {
+        return Count(head, a, 2, "mouse", "X Y") && Point(a[0], a[1], "mouse", c.pixel);
+    }
+
+    bool Parser::Parse(Commands::Move& c, const ScriptToken& head, Args a) {
+        return Count(head, a, 2, "move", "DX DY") && Float(a[0], "move dx", c.motion.x) &&
+               Float(a[1], "move dy", c.motion.y) && AddFrames(head, 1);
+    }
+
+    bool Parser::Parse(Commands::Press& c, const ScriptToken& head, Args a) {
+        return Count(head, a, 1, "press", "KEY") && Key(a[0], c.key);
+    }
+
+    bool Parser::Parse(Commands::Release& c, const ScriptToken& head, Args a) {
+        return Count(head, a, 1, "release", "KEY") && Key(a[0], c.key);
+    }
+
+    bool Parser::Parse(Commands::Tap& c, const ScriptToken& head, Args a) {
+        return Count(head, a, 1, "tap", "KEY") && Key(a[0], c.key) && AddFrames(head, 1);
+    }
+
+    bool Parser::Parse(Commands::Hold& c, const ScriptToken& head, Args a) {
+        return Count(head, a, 2, "hold", "KEY FRAMES") && Key(a[0], c.key) && FrameCount(a[1], c.frames) &&
+               AddFrames(head, c.frames);
+    }
+
+    bool Parser::Parse(Commands::Click& c, const ScriptToken& head, Args a) {
+        if (a.size() != 1 && a.size() != 3) {
+            const int column = a.size() > 3 ? a[3].column : (a.size() == 2 ? a[1].column : head.column);
+            Error(lineNo, column, "'click' takes 1 or 3 arguments (BUTTON [X Y]), got " + std::to_string(a.size()));
+            return false;
+        }
+        if (!Button(a[0], c.button)) {
+            return false;
+        }
+        if (a.size() == 3) {
+            Maths::Vector2 pixel;
+            if (!Point(a[1], a[2], "click", pixel)) {
+                return false;
+            }
+            c.pixel = pixel;
+        }
+        return AddFrames(head, 1);
+    }
+
+    bool Parser::Parse(Commands::Wheel& c, const ScriptToken& head, Args a) {
+        std::int64_t n = 0;
+        if (!Count(head, a, 1, "wheel", "N") ||
+            !Integer(a[0], "wheel notches", -ScriptLimits::MaxWheel, ScriptLimits::MaxWheel, n)) {
+            return false;
+        }
+        if (n == 0) {
+            Error(lineNo, a[0].column, "wheel notches must not be 0");
+            return false;
+        }
+        c.notches = static_cast<int>(n);
+        return AddFrames(head, 1);
+    }
+
+    bool Parser::Parse(Commands::Wait& c, const ScriptToken& head, Args a) {
+        return Count(head, a, 1, "wait", "FRAMES") && FrameCount(a[0], c.frames) && AddFrames(head, c.frames);
+    }
+
+    bool Parser::Parse(Commands::Screenshot& c, const ScriptToken& head, Args a) {
+        return Count(head, a, 1, "screenshot", "NAME.png") && OutputName(a[0], "screenshot", c.file);
+    }
+
+    bool Parser::Parse(Commands::Pickmap& c, const ScriptToken& head, Args a) {
+        return Count(head, a, 1, "pickmap", "NAME.png") && OutputName(a[0], "pickmap", c.file);
+    }
+
+    bool Parser::ObjectName(const ScriptToken& head, Args a, std::string_view keyword, std::string& object) {
+        if (!Count(head, a, 1, keyword, "NAME or none")) {
+            return false;
+        }
+        object = EqualsIgnoreCase(a[0].text, "none") ? std::string() : std::string(a[0].text);
+        return true;
+    }
+
+    bool Parser::Parse(Commands::ExpectSelected& c, const ScriptToken& head, Args a) {
+        return ObjectName(head, a, c.keyword, c.object);
+    }
+
+    bool Parser::Parse(Commands::ExpectHit& c, const ScriptToken& head, Args a) {
+        return ObjectName(head, a, c.keyword, c.object);
+    }
+
+    bool Parser::Parse(Commands::ExpectSees& c, const ScriptToken& head, Args a) {
+        return ObjectName(head, a, c.keyword, c.object);
+    }
+
+    bool Parser::Parse(Commands::ExpectPick& c, const ScriptToken& head, Args a) {
+        std::int64_t x = 0, y = 0;   // a pixel of the window
+        if (!Count(head, a, 3, c.keyword, "X Y NAME or none") || !Integer(a[0], "pick x", 0, windowWidth - 1, x) ||
+            !Integer(a[1], "pick y", 0, windowHeight - 1, y)) {
+            return false;
+        }
+        c.x = static_cast<int>(x);
+        c.y = static_cast<int>(y);
+        c.object = EqualsIgnoreCase(a[2].text, "none") ? std::string() : std::string(a[2].text);
+        return true;
+    }
+
+    bool Parser::Parse(Commands::ExpectImage& c, const ScriptToken& head, Args a) {
+        if (a.empty() || a.size() > 2) {
+            return Count(head, a, 1, "expect image", "GOLDEN.png [TOLERANCE]");
+        }
+        c.golden = std::string(a[0].text);
+        if (c.golden.size() < 5 || c.golden.compare(c.golden.size() - 4, 4, ".png") != 0) {
+            Error(lineNo, a[0].column, "golden " + QuoteToken(a[0].text) + " must be a .png file");
+            return false;
+        }
+        if (a.size() == 2) {
+            float tolerance = 0.0f;
+            if (!Float(a[1], "tolerance", tolerance)) return false;
+            if (tolerance < 0.0f || tolerance > 1.0f) {
+                Error(lineNo, a[1].column, "tolerance " + QuoteToken(a[1].text) + " must be a fraction from 0 to 1");
+                return false;
+            }
+            c.tolerance = tolerance;
+        }
+        return true;
+    }
+
+    bool Parser::Parse(Commands::ExpectDistance& c, const ScriptToken& head, Args a) {
+        if (!Count(head, a, 2, "expect distance", "D TOLERANCE") || !Float(a[0], "distance", c.distance) ||
+            !Float(a[1], "tolerance", c.tolerance)) {
+            return false;
+        }
+        if (c.distance < 0.0f) {
+            Error(lineNo, a[0].column, "distance " + QuoteToken(a[0].text) + " must not be negative");
+            return false;
+        }
+        if (c.tolerance < 0.0f) {
+            Error(lineNo, a[1].column, "tolerance " + QuoteToken(a[1].text) + " must not be negative");
+            return false;
+        }
+        return true;
     }
 
     bool Parser::Count(const ScriptToken& head, Args args, std::size_t n, std::string_view label,

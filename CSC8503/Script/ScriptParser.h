@@ -1,25 +1,6 @@
 #pragma once
 // Reads a whole demo script and checks all of it before anything runs, so a typo on line 90
-// fails at once rather than after 89 lines of rendering. The language and its frame rules are
-// described in ScriptRunner.h; this file states what the parser accepts and how it reports.
-//
-// Reporting: every problem is a ScriptDiagnostic, printed as
-//     demo.txt:12:7: unknown command 'clik' (did you mean 'click'?)
-// (file, 1-based line, 1-based byte column of the offending token, message); problems with the
-// file as a whole have no line ("demo.txt: the script has no commands"). The parser never
-// asserts, throws or stops at the first error of a line-by-line kind: it reports up to
-// ScriptLimits::MaxErrors of them. It stops at once on a NUL byte (a binary file), a file over
-// ScriptLimits::MaxScriptBytes, or too many commands.
-//
-// Whole-file rules:
-//  - An empty script, or one with only comments and blank lines, is an error
-//    ("the script has no commands"): running nothing is never what was meant.
-//  - A UTF-8 byte-order mark at the start is skipped. Lines end in "\n" or "\r\n".
-//  - Any NUL byte is an error at its line and column ("NUL byte; this looks like a binary
-//    file, not a script"); so is any other control character but tab (a lone '\r' included).
-//  - A line longer than ScriptLimits::MaxLineBytes is rejected without being tokenised, so a
-//    10 MB line costs one memchr.
-// Per-command rules are listed with each command in ScriptRunner.h.
+// fails at once rather than after 89 lines of rendering. The language is ScriptCommand.h.
 #include "ScriptCommand.h"
 
 #include <string>
@@ -63,7 +44,12 @@ namespace NCL::CSC8503 {
         std::string ErrorText() const;
     };
 
-    // Parses script text; fileName is used only in messages and Script::fileName.
+    // Parses script text; fileName is used only in messages and Script::fileName. Never asserts
+    // or throws; reports up to ScriptLimits::MaxErrors problems, each "file:line:column: message"
+    // ("file: message" for the file as a whole), and stops at once on a NUL byte (a binary
+    // file), a file over MaxScriptBytes or too many commands. A script with no commands is an
+    // error; a UTF-8 byte-order mark is skipped; lines end in "\n" or "\r\n"; a control
+    // character other than tab is an error; a line over MaxLineBytes is rejected untokenised.
     ScriptParseResult ParseScript(std::string_view text, std::string_view fileName,
                                   const ScriptParseOptions& options = {});
 

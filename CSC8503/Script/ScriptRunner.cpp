@@ -64,7 +64,6 @@ void ScriptRunner::Emit(State& s, ScriptFrame* out, const ScriptCommand* source)
         s.wheel = 0;
     }
     if (out) {
-        out->index = s.framesRun;
         out->dt = ScriptFrameTime;
         out->source = source;
         out->before = std::move(s.before);
@@ -76,7 +75,7 @@ void ScriptRunner::Emit(State& s, ScriptFrame* out, const ScriptCommand* source)
 }
 
 void ScriptRunner::TakeObservers(State& s, ScriptFrame* out) const {
-    while (s.next < script.commands.size() && IsObserver(script.commands[s.next].type)) {
+    while (s.next < script.commands.size() && IsObserver(script.commands[s.next])) {
         if (out) {
             out->after.push_back(&script.commands[s.next]);
         }
@@ -85,11 +84,43 @@ void ScriptRunner::TakeObservers(State& s, ScriptFrame* out) const {
 }
 
 void ScriptRunner::ReleaseAfter(State& s, const ScriptCommand& c) {
-    if (c.type == ScriptCommandType::Click) {
-        s.edits.push_back({static_cast<int>(c.button), true, false});
-    } else if (c.type == ScriptCommandType::Tap || c.type == ScriptCommandType::Hold) {
-        s.edits.push_back({static_cast<int>(c.key), false, false});
+    if (const auto* click = std::get_if<Commands::Click>(&c)) {
+        s.edits.push_back({static_cast<int>(click->button), true, false});
+    } else if (const auto* tap = std::get_if<Commands::Tap>(&c)) {
+        s.edits.push_back({static_cast<int>(tap->key), false, false});
+    } else if (const auto* hold = std::get_if<Commands::Hold>(&c)) {
+        s.edits.push_back({static_cast<int>(hold->key), false, false});
     }
+}
+
+bool ScriptRunner::FreshPress(State& s, ScriptFrame* out, const ScriptCommand& c, const PressOf& press) const {
+    if (s.phase == 0) {
+        s.phase = 1;
+        if (press.pointer) {
+            s.pointer = *press.pointer;
+            s.pointerSet = true;
+        }
+        const bool downBefore = press.isButton ? s.input.mouse.ButtonDown(static_cast<MouseButtons>(press.index))
+                                               : s.input.keyboard.KeyDown(static_cast<KeyboardKeys>(press.index));
+        if (downBefore) {
+            // A fresh press needs a frame with it up first.
+            s.edits.push_back({press.index, press.isButton, false});
+            Emit(s, out, &c);
+            return true;
+        }
+    }
+    s.phase = 0;
+    s.edits.push_back({press.index, press.isButton, true});
+    ++s.next;
+    Emit(s, out, &c);
+    if (press.frames > 1) {
+        s.repeatRemaining = press.frames - 1;
+        s.repeatCommand = &c;
+    } else {
+        ReleaseAfter(s, c);
+        TakeObservers(s, out);
+    }
+    return true;
 }
 
 bool ScriptRunner::Step(State& s, ScriptFrame* out) const {
@@ -105,96 +136,82 @@ bool ScriptRunner::Step(State& s, ScriptFrame* out) const {
 
     while (s.next < script.commands.size()) {
         const ScriptCommand& c = script.commands[s.next];
-        switch (c.type) {
-            case ScriptCommandType::Window:
+        // Each visitor returns true when it made a frame; false for a state change, which waits.
+        const bool framed = std::visit(Overloaded{
+            [&](const Commands::Window&) {
                 s.before.push_back(&c);
                 ++s.next;
-                break;
-            case ScriptCommandType::Camera:
+                return false;
+            },
+            [&](const Commands::Camera&) {
                 s.before.push_back(&c);
                 s.dirty = true;
                 ++s.next;
-                break;
-            case ScriptCommandType::Mouse:
-                s.pointer = c.point;
+                return false;
+            },
+            [&](const Commands::Mouse& m) {
+                s.pointer = m.pixel;
                 s.pointerSet = true;
                 s.dirty = true;
                 ++s.next;
-                break;
-            case ScriptCommandType::Press:
-            case ScriptCommandType::Release:
-                s.edits.push_back({static_cast<int>(c.key), false, c.type == ScriptCommandType::Press});
+                return false;
+            },
+            [&](const Commands::Press& p) {
+                s.edits.push_back({static_cast<int>(p.key), false, true});
                 s.dirty = true;
                 ++s.next;
-                break;
-            case ScriptCommandType::Move:
-            case ScriptCommandType::Wheel:
-                if (c.type == ScriptCommandType::Move) {
-                    s.motion = c.point;
-                } else {
-                    s.wheel = c.wheel;
-                }
+                return false;
+            },
+            [&](const Commands::Release& r) {
+                s.edits.push_back({static_cast<int>(r.key), false, false});
+                s.dirty = true;
+                ++s.next;
+                return false;
+            },
+            [&](const Commands::Move& m) {
+                s.motion = m.motion;
                 ++s.next;
                 Emit(s, out, &c);
                 TakeObservers(s, out);
                 return true;
-            case ScriptCommandType::Tap:
-            case ScriptCommandType::Hold:
-            case ScriptCommandType::Click: {
-                const bool isButton = c.type == ScriptCommandType::Click;
-                const int index = isButton ? static_cast<int>(c.button) : static_cast<int>(c.key);
-                if (s.phase == 0) {
-                    s.phase = 1;
-                    if (isButton && c.hasPoint) {
-                        s.pointer = c.point;
-                        s.pointerSet = true;
-                    }
-                    const bool downBefore = isButton ? s.input.mouse.ButtonDown(c.button)
-                                                     : s.input.keyboard.KeyDown(c.key);
-                    if (downBefore) {
-                        // A fresh press needs a frame with it up first.
-                        s.edits.push_back({index, isButton, false});
-                        Emit(s, out, &c);
-                        return true;
-                    }
-                }
-                s.phase = 0;
-                s.edits.push_back({index, isButton, true});
+            },
+            [&](const Commands::Wheel& w) {
+                s.wheel = w.notches;
                 ++s.next;
                 Emit(s, out, &c);
-                const std::int64_t frames = c.type == ScriptCommandType::Hold ? c.frames : 1;
-                if (frames > 1) {
-                    s.repeatRemaining = frames - 1;
-                    s.repeatCommand = &c;
-                } else {
-                    ReleaseAfter(s, c);
-                    TakeObservers(s, out);
-                }
+                TakeObservers(s, out);
                 return true;
-            }
-            case ScriptCommandType::Wait:
+            },
+            [&](const Commands::Tap& t) {
+                return FreshPress(s, out, c, {static_cast<int>(t.key), false, std::nullopt, 1});
+            },
+            [&](const Commands::Hold& h) {
+                return FreshPress(s, out, c, {static_cast<int>(h.key), false, std::nullopt, h.frames});
+            },
+            [&](const Commands::Click& k) {
+                return FreshPress(s, out, c, {static_cast<int>(k.button), true, k.pixel, 1});
+            },
+            [&](const Commands::Wait& w) {
                 ++s.next;
                 Emit(s, out, &c);
-                if (c.frames > 1) {
-                    s.repeatRemaining = c.frames - 1;
+                if (w.frames > 1) {
+                    s.repeatRemaining = w.frames - 1;
                     s.repeatCommand = &c;
                 } else {
                     TakeObservers(s, out);
                 }
                 return true;
-            case ScriptCommandType::Screenshot:
-            case ScriptCommandType::Pickmap:
-            case ScriptCommandType::ExpectSelected:
-            case ScriptCommandType::ExpectHit:
-            case ScriptCommandType::ExpectDistance:
-            case ScriptCommandType::ExpectSees:
-            case ScriptCommandType::ExpectImage:
-            case ScriptCommandType::ExpectPick:
+            },
+            [&](const Observation&) {
                 // Reached only when the latest frame does not show the current state (or no
                 // frame has run): run one that does, and observe it.
                 Emit(s, out, &c);
                 TakeObservers(s, out);
                 return true;
+            },
+        }, c);
+        if (framed) {
+            return true;
         }
     }
 

@@ -108,7 +108,7 @@ TEST(DemoGolden, SelectionAndSightRay_FrontAndSide) {
         options.msaa = probe ? GameRenderTestSupport::MsaaSamples(*probe) : 4;  // softpipe: none
     }
     const DemoSupport::RunResult r = DemoSupport::Run(options);
-    ASSERT_EQ(r.code, ExitSuccess) << r.err;
+    ASSERT_EQ(r.code, ExitStatus(ExitCode::Success)) << r.err;
     const std::string renderer = DemoGoldenTests::RendererFromLog(r.out);
     ASSERT_FALSE(renderer.empty()) << r.out;
     Image images[2];

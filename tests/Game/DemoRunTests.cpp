@@ -125,7 +125,7 @@ TEST(DemoRun, DefaultDemo_Succeeds_WritesEveryPictureAndOneLogLinePerRay) {
     options.outDir = DemoSupport::FreshOutDir("default").string();
     options.gl = backend;
     const DemoSupport::RunResult r = DemoSupport::Run(options);
-    ASSERT_EQ(r.code, ExitSuccess) << r.err;
+    ASSERT_EQ(r.code, ExitStatus(ExitCode::Success)) << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;
 
     const fs::path defaultScript = fs::path(NCL_ASSET_DIR) / "Scripts" / "demo.txt";
@@ -133,9 +133,11 @@ TEST(DemoRun, DefaultDemo_Succeeds_WritesEveryPictureAndOneLogLinePerRay) {
     ASSERT_TRUE(parsed.Ok()) << parsed.ErrorText();
     int pictures = 0;
     for (const ScriptCommand& c : parsed.script.commands) {
-        if (c.type == ScriptCommandType::Screenshot || c.type == ScriptCommandType::Pickmap) {
+        const auto* shot = std::get_if<Commands::Screenshot>(&c);
+        const auto* pick = std::get_if<Commands::Pickmap>(&c);
+        if (shot || pick) {
             ++pictures;
-            const fs::path file = fs::path(options.outDir) / c.name;
+            const fs::path file = fs::path(options.outDir) / (shot ? shot->file : pick->file);
             EXPECT_TRUE(fs::is_regular_file(file)) << file;
             EXPECT_NE(r.out.find("wrote " + file.string()), std::string::npos) << "not reported: " << file;
             std::error_code ec;
@@ -153,12 +155,13 @@ TEST(DemoRun, DefaultDemo_Succeeds_WritesEveryPictureAndOneLogLinePerRay) {
     std::vector<Vector2> clicks;
     long kTaps = 0;
     for (const ScriptCommand& c : parsed.script.commands) {
-        if (c.type == ScriptCommandType::Click) {
-            ASSERT_EQ(c.button, MouseButtons::LEFT);
-            ASSERT_TRUE(c.hasPoint);
-            clicks.push_back(c.point);
+        if (const auto* click = std::get_if<Commands::Click>(&c)) {
+            ASSERT_EQ(click->button, MouseButtons::LEFT);
+            ASSERT_TRUE(click->pixel.has_value());
+            clicks.push_back(*click->pixel);
         }
-        kTaps += c.type == ScriptCommandType::Tap && c.key == KeyboardKeys::K;
+        const auto* tap = std::get_if<Commands::Tap>(&c);
+        kTaps += tap && tap->key == KeyboardKeys::K;
     }
     std::vector<Vector2> mousePixels;
     long sightRays = 0;
@@ -192,7 +195,7 @@ TEST(DemoRun, OneRayPerClick_EventLogHasOneLinePerClick) {
     options.outDir = DemoSupport::FreshOutDir("one-ray-per-click").string();
     options.gl = backend;
     const DemoSupport::RunResult r = DemoSupport::Run(options);
-    ASSERT_EQ(r.code, ExitSuccess) << r.err;
+    ASSERT_EQ(r.code, ExitStatus(ExitCode::Success)) << r.err;
     const std::vector<std::string> lines = ReadLines(fs::path(options.outDir) / "events.jsonl");
     ASSERT_EQ(lines.size(), 2u);
     for (const std::string& line : lines) {
@@ -212,7 +215,7 @@ TEST(DemoRun, FailingExpect_ExitsExpectFailed_NamingFileLineColumn) {
     options.outDir = DemoSupport::FreshOutDir("expect-fails").string();
     options.gl = backend;
     const DemoSupport::RunResult r = DemoSupport::Run(options);
-    EXPECT_EQ(r.code, ExitExpectFailed);
+    EXPECT_EQ(r.code, ExitStatus(ExitCode::ExpectFailed));
     EXPECT_NE(r.err.find("expect-fails.txt:8:1: expectation failed"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("'cube-0-4'"), std::string::npos) << r.err;  // says what was found
     EXPECT_EQ(r.err.find(":6:1:"), std::string::npos) << "lines that held are not reported: " << r.err;
@@ -227,7 +230,7 @@ TEST(DemoRun, BadScript_ExitsBadUsage_WritesNothing) {
     const fs::path out = DemoSupport::FreshOutDir("typo");
     options.outDir = out.string();
     const DemoSupport::RunResult r = DemoSupport::Run(options);
-    EXPECT_EQ(r.code, ExitBadUsage);
+    EXPECT_EQ(r.code, ExitStatus(ExitCode::BadUsage));
     EXPECT_NE(r.err.find("typo.txt:6:1: unknown command 'clik' (did you mean 'click'?)"), std::string::npos) << r.err;
     EXPECT_TRUE(DemoRunTests::IsEmptyOrMissing(out)) << out;
 }
@@ -238,7 +241,7 @@ TEST(DemoRun, MissingScript_ExitsBadUsage_NamingThePath) {
     const fs::path out = DemoSupport::FreshOutDir("missing-script");
     options.outDir = out.string();
     const DemoSupport::RunResult r = DemoSupport::Run(options);
-    EXPECT_EQ(r.code, ExitBadUsage);
+    EXPECT_EQ(r.code, ExitStatus(ExitCode::BadUsage));
     EXPECT_NE(r.err.find("no-such-script.txt: cannot read script"), std::string::npos) << r.err;
     EXPECT_TRUE(DemoRunTests::IsEmptyOrMissing(out));
 }
@@ -253,7 +256,7 @@ TEST(DemoRun, OutputFolderUnderARegularFile_ExitsIOFailure) {
     options.script = DemoSupport::Script("layers.txt").string();
     options.outDir = (file / "out").string();
     const DemoSupport::RunResult r = DemoSupport::Run(options);
-    EXPECT_EQ(r.code, ExitIOFailure);
+    EXPECT_EQ(r.code, ExitStatus(ExitCode::IOFailure));
     EXPECT_NE(r.err.find(options.outDir), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("cannot create output folder"), std::string::npos) << r.err;
 }
@@ -268,7 +271,7 @@ TEST(DemoRun, GLBackendThatCannotStart_ExitsBadEnvironment_WritesNoLog) {
     options.outDir = out.string();
     options.gl = "auto";
     const DemoSupport::RunResult r = DemoSupport::Run(options);
-    EXPECT_EQ(r.code, ExitBadEnvironment);
+    EXPECT_EQ(r.code, ExitStatus(ExitCode::BadEnvironment));
     EXPECT_NE(r.err.find("NCL_GL='nope'"), std::string::npos) << r.err;
     EXPECT_TRUE(DemoRunTests::IsEmptyOrMissing(out));
 }
@@ -283,7 +286,7 @@ TEST(DemoRun, DumpScene_WritesTheCameraAndEveryObject) {
     options.dumpScene = (out / "scene.json").string();
     options.gl = backend;
     const DemoSupport::RunResult r = DemoSupport::Run(options);
-    ASSERT_EQ(r.code, ExitSuccess) << r.err;
+    ASSERT_EQ(r.code, ExitStatus(ExitCode::Success)) << r.err;
     std::ifstream in(options.dumpScene);
     const json scene = json::parse(in, nullptr, false);
     ASSERT_FALSE(scene.is_discarded()) << options.dumpScene << " is not JSON";
@@ -327,7 +330,7 @@ TEST(DemoRun, MissingAssetFolder_WithAScript_ExitsBadEnvironment_NamingThePath) 
     options.outDir = out.string();
     options.assets = (fs::path(NCL_TEST_OUTPUT_DIR) / "demo-run" / "no-such-assets").string();
     const DemoSupport::RunResult r = DemoSupport::Run(options);
-    EXPECT_EQ(r.code, ExitBadEnvironment) << r.err;
+    EXPECT_EQ(r.code, ExitStatus(ExitCode::BadEnvironment)) << r.err;
     EXPECT_NE(r.err.find(options.assets), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out / "events.jsonl"));
 }
@@ -340,7 +343,7 @@ TEST(DemoRun, MissingAssetFolder_DefaultScript_ExitsBadEnvironment_NamingThePath
     options.outDir = out.string();
     options.assets = (fs::path(NCL_TEST_OUTPUT_DIR) / "demo-run" / "no-such-assets").string();
     const DemoSupport::RunResult r = DemoSupport::Run(options);
-    EXPECT_EQ(r.code, ExitBadEnvironment) << r.err;
+    EXPECT_EQ(r.code, ExitStatus(ExitCode::BadEnvironment)) << r.err;
     EXPECT_NE(r.err.find(options.assets), std::string::npos) << r.err;
     EXPECT_TRUE(DemoRunTests::IsEmptyOrMissing(out));
 }
@@ -353,10 +356,10 @@ TEST(DemoOptions, UnknownGlName_IsBadUsage) {
     DemoOptions options;
     testing::internal::CaptureStderr();
     testing::internal::CaptureStdout();
-    const int code = ParseDemoOptions(static_cast<int>(argv.size()), argv.data(), options);
+    const std::optional<ExitCode> code = ParseDemoOptions(static_cast<int>(argv.size()), argv.data(), options);
     testing::internal::GetCapturedStdout();
     const std::string err = testing::internal::GetCapturedStderr();
-    EXPECT_EQ(code, ExitBadUsage);
+    EXPECT_EQ(code, ExitCode::BadUsage);
     EXPECT_NE(err.find("nope"), std::string::npos) << err;
 }
 
@@ -365,7 +368,7 @@ TEST(DemoOptions, SizeAndOut_AreRead) {
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     DemoOptions options;
-    EXPECT_EQ(ParseDemoOptions(static_cast<int>(argv.size()), argv.data(), options), -1);
+    EXPECT_EQ(ParseDemoOptions(static_cast<int>(argv.size()), argv.data(), options), std::nullopt);
     EXPECT_EQ(options.script, "s.txt");
     EXPECT_EQ(options.outDir, "dir");
     EXPECT_EQ(options.width, 640);

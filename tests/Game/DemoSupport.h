@@ -34,7 +34,7 @@ namespace DemoSupport {
     }
 
     struct RunResult {
-        int code = -1;
+        int code = -1;  // the exit status, ExitStatus(RunDemo(...))
         std::string out;
         std::string err;
     };
@@ -44,7 +44,7 @@ namespace DemoSupport {
         std::fflush(stdout);
         testing::internal::CaptureStdout();
         testing::internal::CaptureStderr();
-        r.code = NCL::CSC8503::RunDemo(options);
+        r.code = NCL::CSC8503::ExitStatus(NCL::CSC8503::RunDemo(options));
         std::fflush(stdout);
         std::fflush(stderr);
         r.err = testing::internal::GetCapturedStderr();

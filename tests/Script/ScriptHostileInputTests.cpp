@@ -68,7 +68,7 @@ TEST(ScriptHostileInput, ControlCharacterIsNamed) {
 TEST(ScriptHostileInput, ByteOrderMarkIsSkipped) {
     const ScriptParseResult r = ParseScript("\xEF\xBB\xBFwait 2\n", "bom.txt");
     ASSERT_TRUE(r.Ok()) << r.ErrorText();
-    EXPECT_EQ(r.script.commands[0].frames, 2);
+    EXPECT_EQ(std::get<Commands::Wait>(r.script.commands[0]).frames, 2);
 }
 
 TEST(ScriptHostileInput, TenMegabyteLineIsRejectedQuickly) {

@@ -26,10 +26,19 @@ namespace ScriptParserTests {
         EXPECT_EQ(r.script.commands.size(), 1u);
         return r.script.commands.empty() ? ScriptCommand{} : r.script.commands.front();
     }
+
+    // The command as alternative T; a default T (and a failure) when it is another.
+    template <class T>
+    T As(const ScriptCommand& c) {
+        const T* command = std::get_if<T>(&c);
+        EXPECT_NE(command, nullptr) << "a '" << ScriptCommandName(c) << "' command, expected '" << T::keyword << "'";
+        return command ? *command : T{};
+    }
 }
 
 using ScriptParserTests::Error;
 using ScriptParserTests::Only;
+using ScriptParserTests::As;
 
 // --- commands as parsed ---
 
@@ -59,38 +68,32 @@ TEST(ScriptParser, EveryCommandParses) {
     EXPECT_EQ(r.script.windowWidth, 800);
     EXPECT_EQ(r.script.windowHeight, 600);
     EXPECT_TRUE(r.script.windowFromScript);
-    EXPECT_EQ(c[0].type, ScriptCommandType::Window);
-    EXPECT_EQ(c[1].type, ScriptCommandType::Camera);
-    EXPECT_EQ(c[1].position, Maths::Vector3(-60, 40, 60));
-    EXPECT_EQ(c[1].pitch, -15.0f);
-    EXPECT_EQ(c[1].yaw, 315.0f);
-    EXPECT_EQ(c[2].point, Maths::Vector2(400, 300));
-    EXPECT_EQ(c[3].type, ScriptCommandType::Move);
-    EXPECT_EQ(c[3].point, Maths::Vector2(10, -5));
-    EXPECT_EQ(c[4].key, KeyboardKeys::W);
-    EXPECT_EQ(c[5].type, ScriptCommandType::Release);
-    EXPECT_EQ(c[6].type, ScriptCommandType::Tap);
-    EXPECT_EQ(c[6].key, KeyboardKeys::Q);
-    EXPECT_EQ(c[7].key, KeyboardKeys::SHIFT);
-    EXPECT_EQ(c[7].frames, 30);
-    EXPECT_EQ(c[8].button, MouseButtons::LEFT);
-    EXPECT_FALSE(c[8].hasPoint);
-    EXPECT_EQ(c[9].button, MouseButtons::RIGHT);
-    EXPECT_TRUE(c[9].hasPoint);
-    EXPECT_EQ(c[9].point, Maths::Vector2(100, 200));
-    EXPECT_EQ(c[10].wheel, -2);
-    EXPECT_EQ(c[11].frames, 60);
-    EXPECT_EQ(c[12].name, "scene.png");
-    EXPECT_EQ(c[13].type, ScriptCommandType::Pickmap);
-    EXPECT_EQ(c[13].name, "shots/ids.png");
-    EXPECT_EQ(c[14].type, ScriptCommandType::ExpectSelected);
-    EXPECT_EQ(c[14].name, "cube_3");
-    EXPECT_EQ(c[15].type, ScriptCommandType::ExpectHit);
-    EXPECT_EQ(c[15].name, "");
-    EXPECT_EQ(c[16].distance, 12.5f);
-    EXPECT_EQ(c[16].tolerance, 0.01f);
-    EXPECT_EQ(c[16].line, 17);
-    EXPECT_EQ(c[16].column, 1);
+    EXPECT_EQ(As<Commands::Window>(c[0]).width, 800);
+    EXPECT_EQ(As<Commands::Window>(c[0]).height, 600);
+    EXPECT_EQ(As<Commands::Camera>(c[1]).position, Maths::Vector3(-60, 40, 60));
+    EXPECT_EQ(As<Commands::Camera>(c[1]).pitch, -15.0f);
+    EXPECT_EQ(As<Commands::Camera>(c[1]).yaw, 315.0f);
+    EXPECT_EQ(As<Commands::Mouse>(c[2]).pixel, Maths::Vector2(400, 300));
+    EXPECT_EQ(As<Commands::Move>(c[3]).motion, Maths::Vector2(10, -5));
+    EXPECT_EQ(As<Commands::Press>(c[4]).key, KeyboardKeys::W);
+    EXPECT_EQ(As<Commands::Release>(c[5]).key, KeyboardKeys::W);
+    EXPECT_EQ(As<Commands::Tap>(c[6]).key, KeyboardKeys::Q);
+    EXPECT_EQ(As<Commands::Hold>(c[7]).key, KeyboardKeys::SHIFT);
+    EXPECT_EQ(As<Commands::Hold>(c[7]).frames, 30);
+    EXPECT_EQ(As<Commands::Click>(c[8]).button, MouseButtons::LEFT);
+    EXPECT_FALSE(As<Commands::Click>(c[8]).pixel.has_value());
+    EXPECT_EQ(As<Commands::Click>(c[9]).button, MouseButtons::RIGHT);
+    EXPECT_EQ(As<Commands::Click>(c[9]).pixel, Maths::Vector2(100, 200));
+    EXPECT_EQ(As<Commands::Wheel>(c[10]).notches, -2);
+    EXPECT_EQ(As<Commands::Wait>(c[11]).frames, 60);
+    EXPECT_EQ(As<Commands::Screenshot>(c[12]).file, "scene.png");
+    EXPECT_EQ(As<Commands::Pickmap>(c[13]).file, "shots/ids.png");
+    EXPECT_EQ(As<Commands::ExpectSelected>(c[14]).object, "cube_3");
+    EXPECT_EQ(As<Commands::ExpectHit>(c[15]).object, "");
+    EXPECT_EQ(As<Commands::ExpectDistance>(c[16]).distance, 12.5f);
+    EXPECT_EQ(As<Commands::ExpectDistance>(c[16]).tolerance, 0.01f);
+    EXPECT_EQ(PlaceOf(c[16]).line, 17);
+    EXPECT_EQ(PlaceOf(c[16]).column, 1);
 }
 
 TEST(ScriptParser, CommentsBlankLinesCaseAndCrlfAreTolerated) {
@@ -104,15 +107,15 @@ TEST(ScriptParser, CommentsBlankLinesCaseAndCrlfAreTolerated) {
         "demo.txt");
     ASSERT_TRUE(r.Ok()) << r.ErrorText();
     ASSERT_EQ(r.script.commands.size(), 3u);
-    EXPECT_EQ(r.script.commands[0].key, KeyboardKeys::Q);
-    EXPECT_EQ(r.script.commands[0].line, 4);
-    EXPECT_EQ(r.script.commands[0].column, 3);
-    EXPECT_EQ(r.script.commands[1].button, MouseButtons::LEFT);
-    EXPECT_EQ(r.script.commands[2].name, "");   // "None" is nothing, in any case
+    EXPECT_EQ(As<Commands::Tap>(r.script.commands[0]).key, KeyboardKeys::Q);
+    EXPECT_EQ(PlaceOf(r.script.commands[0]).line, 4);
+    EXPECT_EQ(PlaceOf(r.script.commands[0]).column, 3);
+    EXPECT_EQ(As<Commands::Click>(r.script.commands[1]).button, MouseButtons::LEFT);
+    EXPECT_EQ(As<Commands::ExpectSelected>(r.script.commands[2]).object, "");   // "None" is nothing, in any case
 }
 
 TEST(ScriptParser, ObjectNamesKeepTheirCase) {
-    EXPECT_EQ(Only("expect selected Cube_03").name, "Cube_03");
+    EXPECT_EQ(As<Commands::ExpectSelected>(Only("expect selected Cube_03")).object, "Cube_03");
 }
 
 TEST(ScriptParser, WindowDefaultsToTheOptionsSize) {
@@ -133,7 +136,7 @@ TEST(ScriptParser, MouseOnTheWindowEdgeIsInside) {
 }
 
 TEST(ScriptParser, SubfolderOutputNamesAreAccepted) {
-    EXPECT_EQ(Only("screenshot a/b/c.png").name, "a/b/c.png");
+    EXPECT_EQ(As<Commands::Screenshot>(Only("screenshot a/b/c.png")).file, "a/b/c.png");
 }
 
 // --- errors: commands and names ---
@@ -173,18 +176,16 @@ TEST(ScriptParser, PictureAndSightExpectations) {
         "demo.txt");
     ASSERT_TRUE(r.Ok()) << r.ErrorText();
     ASSERT_EQ(r.script.commands.size(), 6u);
-    EXPECT_EQ(r.script.commands[0].type, ScriptCommandType::ExpectSees);
-    EXPECT_EQ(r.script.commands[0].name, "cube-0-1");
-    EXPECT_EQ(r.script.commands[1].name, "");
-    EXPECT_EQ(r.script.commands[2].type, ScriptCommandType::ExpectPick);
-    EXPECT_EQ(r.script.commands[2].point, Vector2(1279, 719));
-    EXPECT_EQ(r.script.commands[2].name, "floor");
-    EXPECT_EQ(r.script.commands[3].name, "");
-    EXPECT_EQ(r.script.commands[4].type, ScriptCommandType::ExpectImage);
-    EXPECT_EQ(r.script.commands[4].name, "../golden/a.png");
-    EXPECT_FALSE(r.script.commands[4].hasTolerance);
-    EXPECT_TRUE(r.script.commands[5].hasTolerance);
-    EXPECT_EQ(r.script.commands[5].tolerance, 0.25f);
+    const auto& c = r.script.commands;
+    EXPECT_EQ(As<Commands::ExpectSees>(c[0]).object, "cube-0-1");
+    EXPECT_EQ(As<Commands::ExpectSees>(c[1]).object, "");
+    EXPECT_EQ(As<Commands::ExpectPick>(c[2]).x, 1279);
+    EXPECT_EQ(As<Commands::ExpectPick>(c[2]).y, 719);
+    EXPECT_EQ(As<Commands::ExpectPick>(c[2]).object, "floor");
+    EXPECT_EQ(As<Commands::ExpectPick>(c[3]).object, "");
+    EXPECT_EQ(As<Commands::ExpectImage>(c[4]).golden, "../golden/a.png");
+    EXPECT_FALSE(As<Commands::ExpectImage>(c[4]).tolerance.has_value());
+    EXPECT_EQ(As<Commands::ExpectImage>(c[5]).tolerance, 0.25f);
 }
 
 TEST(ScriptParserErrors, PictureExpectations) {

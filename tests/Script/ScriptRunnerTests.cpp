@@ -14,9 +14,9 @@ using NCL::Maths::Vector2;
 namespace ScriptRunnerTests {
     struct Record {
         InputState input;
-        std::int64_t index = 0;
+        std::int64_t framesRun = 0;               // FramesRun() once NextFrame gave the frame
         int sourceLine = 0;                       // 0: the trailing frame
-        std::vector<ScriptCommandType> before;
+        std::vector<std::string_view> before;     // keywords of the frame's `before` commands
         std::vector<int> afterLines;              // lines of the observers run after the frame
     };
 
@@ -35,13 +35,13 @@ namespace ScriptRunnerTests {
         while (runner.NextFrame(input, frame)) {
             Record r;
             r.input = input;
-            r.index = frame.index;
-            r.sourceLine = frame.source ? frame.source->line : 0;
+            r.framesRun = runner.FramesRun();
+            r.sourceLine = frame.source ? PlaceOf(*frame.source).line : 0;
             for (const ScriptCommand* c : frame.before) {
-                r.before.push_back(c->type);
+                r.before.push_back(ScriptCommandName(*c));
             }
             for (const ScriptCommand* c : frame.after) {
-                r.afterLines.push_back(c->line);
+                r.afterLines.push_back(PlaceOf(*c).line);
             }
             EXPECT_EQ(frame.dt, ScriptFrameTime);
             frames.push_back(std::move(r));
@@ -50,7 +50,7 @@ namespace ScriptRunnerTests {
         EXPECT_EQ(runner.TotalFrames(), static_cast<std::int64_t>(frames.size()));
         EXPECT_EQ(runner.FramesRun(), runner.TotalFrames());
         for (std::size_t i = 0; i < frames.size(); ++i) {
-            EXPECT_EQ(frames[i].index, static_cast<std::int64_t>(i));
+            EXPECT_EQ(frames[i].framesRun, static_cast<std::int64_t>(i) + 1);
         }
         return frames;
     }
@@ -185,7 +185,7 @@ TEST(ScriptRunner, WheelMovesForOneFrame) {
 TEST(ScriptRunner, WindowAndCameraComeBeforeTheirFrame) {
     const auto f = RunScript("window 800 600\ncamera 0 10 0 -10 90\nwait 2\n");
     ASSERT_EQ(f.size(), 2u);
-    EXPECT_EQ(f[0].before, (std::vector<ScriptCommandType>{ScriptCommandType::Window, ScriptCommandType::Camera}));
+    EXPECT_EQ(f[0].before, (std::vector<std::string_view>{"window", "camera"}));
     EXPECT_TRUE(f[1].before.empty());
 }
 
@@ -202,14 +202,14 @@ TEST(ScriptRunner, ObserverAfterAStateChangeGetsAFrameShowingIt) {
     // camera then screenshot: one frame runs with the new camera, then the capture.
     const auto f = RunScript("wait 1\ncamera 0 0 0 0 0\nscreenshot a.png\n");
     ASSERT_EQ(f.size(), 2u);
-    EXPECT_EQ(f[1].before, std::vector<ScriptCommandType>{ScriptCommandType::Camera});
+    EXPECT_EQ(f[1].before, std::vector<std::string_view>{"camera"});
     EXPECT_EQ(f[1].afterLines, std::vector<int>{3});
 }
 
 TEST(ScriptRunner, ObserverBeforeAnyFrameGetsOne) {
     const auto f = RunScript("window 800 600\nscreenshot scene.png\n");
     ASSERT_EQ(f.size(), 1u);
-    EXPECT_EQ(f[0].before, std::vector<ScriptCommandType>{ScriptCommandType::Window});
+    EXPECT_EQ(f[0].before, std::vector<std::string_view>{"window"});
     EXPECT_EQ(f[0].afterLines, std::vector<int>{2});
 }
 
@@ -245,9 +245,10 @@ TEST(ScriptRunner, NextFrameAfterTheEndLeavesOutputsAlone) {
     InputState input;
     ScriptFrame frame;
     ASSERT_TRUE(runner.NextFrame(input, frame));
-    frame.index = 99;
+    frame.dt = 99.0f;
     EXPECT_FALSE(runner.NextFrame(input, frame));
-    EXPECT_EQ(frame.index, 99);
+    EXPECT_EQ(frame.dt, 99.0f);
+    EXPECT_EQ(runner.FramesRun(), 1);
     EXPECT_TRUE(input.keyboard.KeyPressed(KeyboardKeys::Q));
 }
 
