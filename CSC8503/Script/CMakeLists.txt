@@ -1,5 +1,6 @@
 # The demo script language: parser and frame runner.
 add_library(CSC8503Script STATIC
+    ScriptArguments.cpp
     ScriptCommand.cpp
     ScriptLexer.cpp
     ScriptLoad.cpp
