@@ -13,6 +13,7 @@ add_subdirectory(Exercise)  # ncl_add_student_library; with NCL_EXERCISE_DIR the
 # The tutorial's game logic, without GL: world set-up, camera, selection, sight rays, layers,
 # and GameLoop, the one owner of a frame.
 add_library(CSC8503Game STATIC
+    Game/CameraControl.cpp
     Game/GameLoop.cpp
     Game/TutorialGame.cpp
 )
