@@ -3,9 +3,9 @@ add_library(CSC8503Script STATIC
     ScriptArguments.cpp
     ScriptCommand.cpp
     ScriptLexer.cpp
+    ScriptLineParser.cpp
     ScriptLoad.cpp
     ScriptOutputNames.cpp
-    ScriptParser.cpp
     ScriptRunner.cpp
 )
 target_include_directories(CSC8503Script PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

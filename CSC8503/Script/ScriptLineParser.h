@@ -1,6 +1,6 @@
 #pragma once
-// Internal to the script library: the parser's state and its per-command argument readers,
-// shared by ScriptParser.cpp (lines, commands, errors) and ScriptArguments.cpp (arguments).
+// Internal to the script library: the parser's state, ScriptLineParser.cpp (lines, commands,
+// errors, ParseScript) and ScriptArguments.cpp (each command's arguments) implement it.
 #include "ScriptLexer.h"
 #include "ScriptParser.h"
 

@@ -1,4 +1,4 @@
-// Lines, commands and errors: a script read line by line into ScriptCommands.
+// ParseScript (ScriptParser.h): a script read line by line into ScriptCommands, with its errors.
 #include "ScriptParser.h"
 
 #include "EditDistance.h"
