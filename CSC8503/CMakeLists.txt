@@ -9,6 +9,7 @@ add_subdirectory(Text)
 add_subdirectory(Script)
 add_subdirectory(Records)
 add_subdirectory(Exercise)  # ncl_add_student_library; with NCL_EXERCISE_DIR the exercise build
+add_subdirectory(Grader)    # the grader library, ncl_add_grader; csc8503-grade in the exercise build
 
 # The tutorial's game logic, without GL: world set-up, camera, selection, sight rays, layers,
 # and GameLoop, the one owner of a frame.
