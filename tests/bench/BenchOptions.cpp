@@ -13,7 +13,7 @@ namespace {
     void PrintHelp() {
         std::puts(
             "raycast-bench [options]\n"
-            "  --sizes LIST        object counts, comma separated (1k,10k,100k,1M; default all four)\n"
+            "  --sizes LIST        object counts, comma separated (100,1k,10k,100k,1M; default all five)\n"
             "  --rays N            incoherent rays (default 200k)\n"
             "  --camera WxH        coherent primary rays, one per pixel (default 1280x720)\n"
             "  --repeats R         timed passes per engine, interleaved (pass r of every engine before pass\n"
@@ -27,6 +27,9 @@ namespace {
             "                      when the structure passes 32 MiB), always or never\n"
             "  --no-bullet-optimize  leave Bullet's dbvt as built by insertion (default: optimize())\n"
             "  --bullet-gjk        Bullet's GJK ray/convex cast instead of its default sub-simplex one\n"
+            "  --counts            after the timed passes, count per ray the nodes, leaf blocks and shape tests of\n"
+            "                      ours (RaycastClosest) and Embree's user geometry (its intersect callbacks), on\n"
+            "                      the same rays; the timed loops count nothing\n"
             "  --seed N            scene and ray seed\n"
             "  --mismatches K      print the first K disagreeing rays of each pair (to stderr)\n"
             "  --skip LIST         leave engines out: exhaustive, batch, bullet, embree (triangles),\n"
@@ -61,6 +64,8 @@ std::optional<RaycastBench::Options> RaycastBench::ParseOptions(int argc, char**
                 return std::nullopt;
             } else if (a == "--quick") {
                 o.quick = true;
+            } else if (a == "--counts") {
+                o.counts = true;
             } else if (a == "--sizes") {
                 o.sizes.clear();
                 std::stringstream list(value(i));

@@ -10,7 +10,7 @@
 
 namespace RaycastBench {
     struct Options {
-        std::vector<std::size_t> sizes{1000, 10000, 100000, 1000000};
+        std::vector<std::size_t> sizes{100, 1000, 10000, 100000, 1000000};
         std::size_t incoherentRays = 200000;
         int width = 1280;
         int height = 720;
@@ -20,6 +20,7 @@ namespace RaycastBench {
         bool bulletOptimise = true;
         bool bulletGjk = false;
         bool quick = false;
+        bool counts = false;  // after the timed passes, count each engine's work per ray (BenchCounts.cpp)
         int showMismatches = 0;  // print this many disagreeing rays per pair and ray set
         bool skipExhaustive = false, skipBatch = false, skipBullet = false, skipEmbree = false;
         bool skipEmbreeUser = false;  // the user-geometry rows (medium, high; rtcIntersect1, 8, 16)

@@ -56,6 +56,8 @@ namespace RaycastBench {
         std::size_t insideRays[2] = {0, 0};
         std::vector<char> inside[2];  // per ray: its origin is inside an object
         std::size_t rayCount[2] = {0, 0};
+        bool counted = false;               // --counts: the work per ray below was measured
+        RayCounts counts[EngineCount][2];   // by engine and ray set, on the rays timed (origin outside)
     };
 
     std::string Fixed(double v, int digits);
@@ -64,4 +66,6 @@ namespace RaycastBench {
     std::string NsCell(const Timing& t, std::size_t allRays);
     void PrintSize(const SizeResult& r);
     void PrintSummary(const std::vector<SizeResult>& results);
+    // The work per ray of --counts (BenchCounts.cpp): nodes, leaf blocks and shape tests per size.
+    void PrintCounts(const std::vector<SizeResult>& results);
 }

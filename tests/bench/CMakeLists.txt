@@ -22,6 +22,7 @@ add_executable(raycast-bench
     BenchMachine.cpp
     BenchReport.cpp
     BenchSummary.cpp
+    BenchCounts.cpp
     OursEngine.cpp
     BulletEngine.cpp
     EmbreeEngine.cpp

@@ -26,6 +26,7 @@ namespace RaycastBench {
         struct BenchContext {
             RTCIntersectContext embree;
             const Ray* rays = nullptr;
+            std::uint64_t tests = 0;  // shape tests run, by the counting callback only
         };
 
         // One object as our world's plain shape holds it (PlainShape.h): the OBB's orientation
@@ -82,9 +83,11 @@ namespace RaycastBench {
         // in/out, RayPrimitives.h); a hit is kept when nearer, or at an equal distance when its
         // object index is lower than the current hit's, which is our world query's tie rule
         // (RayCollectors.h: equal distances keep the lower world ID; primID is the scene index).
+        // Counted: also adds the tests run to the context's count (--counts; never timed).
+        template <bool Counted>
         void Intersect(const RTCIntersectFunctionNArguments* args) {
             const auto* objects = static_cast<const UserObject*>(args->geometryUserPtr);
-            const auto* context = reinterpret_cast<const BenchContext*>(args->context);
+            auto* context = reinterpret_cast<BenchContext*>(args->context);
             const UserObject& o = objects[args->primID];
             const unsigned n = args->N;
             RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, n);
@@ -92,6 +95,9 @@ namespace RaycastBench {
             for (unsigned i = 0; i < n; ++i) {
                 if (args->valid[i] == 0) {
                     continue;
+                }
+                if constexpr (Counted) {
+                    ++context->tests;
                 }
                 float& tfar = RTCRayN_tfar(rays, n, i);
                 NCL::CSC8503::RayCollision c;
@@ -168,7 +174,7 @@ namespace RaycastBench {
                     rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(shapes.size()));
                     rtcSetGeometryUserData(g, shapes.data());
                     rtcSetGeometryBoundsFunction(g, Bounds, nullptr);
-                    rtcSetGeometryIntersectFunction(g, Intersect);
+                    rtcSetGeometryIntersectFunction(g, Intersect<false>);
                     rtcCommitGeometry(g);
                     rtcAttachGeometry(scene, g);
                     rtcReleaseGeometry(g);
@@ -201,6 +207,23 @@ namespace RaycastBench {
             void SetImage(int width, bool tiles) override {
                 imageWidth = width;
                 useTiles = tiles;
+            }
+
+            RayCounts Count(std::span<const Ray> rays) override {
+                if (!counting) {
+                    RTCGeometry g = rtcGetGeometry(scene, 0);
+                    rtcSetGeometryIntersectFunction(g, Intersect<true>);
+                    rtcCommitGeometry(g);
+                    rtcCommitScene(scene);
+                    counting = true;
+                }
+                std::vector<RawHit> out(rays.size());
+                lastTests = 0;
+                Cast(rays, out);
+                RayCounts c;
+                c.rays = rays.size();
+                c.shapeTests = static_cast<double>(lastTests);
+                return c;
             }
 
             bool NativePackets(int width) const override {
@@ -237,6 +260,7 @@ namespace RaycastBench {
                     out[i] = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? RawHit{}
                                                                       : RawHit{std::uintptr_t{rh.hit.primID} + 1, rh.ray.tfar};
                 }
+                lastTests = context.tests;
             }
 
             // One packet of up to K rays: lane k casts rays[index[k]], or nothing if index[k] < 0.
@@ -274,12 +298,15 @@ namespace RaycastBench {
                 context.rays = rays.data();
                 ForEachPacket<K>(static_cast<long>(rays.size()), imageWidth, useTiles,
                                  [&](const long (&index)[K]) { CastPacket<RayHitK, K>(context, rays, index, out); });
+                lastTests = context.tests;
             }
 
             EmbreeQuality quality;
             EmbreeCast cast = EmbreeCast::Single;
             int imageWidth = 0;
             bool useTiles = false;
+            bool counting = false;        // the counting callback is registered (Count)
+            std::uint64_t lastTests = 0;  // the last cast's shape tests, when counting
             RTCDevice device = nullptr;
             RTCScene scene = nullptr;
             std::vector<UserObject> shapes;  // primitive i = scene object i

@@ -31,6 +31,16 @@ namespace RaycastBench {
         std::string accelSource;         // how accelBytes was obtained
     };
 
+    // Work done by an engine on a set of rays (--counts), summed; per ray after dividing by rays.
+    // A field is -1 where the engine exposes nothing to count it by.
+    struct RayCounts {
+        std::size_t rays = 0;
+        double nodes = -1;       // inner nodes whose children were box-tested
+        double leaves = -1;      // leaf blocks box-tested
+        double boxPassed = -1;   // primitives whose own box the ray passed
+        double shapeTests = 0;   // exact shape tests run (user-geometry callbacks, per ray)
+    };
+
     class Engine {
     public:
         virtual ~Engine() = default;
@@ -58,6 +68,9 @@ namespace RaycastBench {
         // span (the warm-up) and kept; putting the answers back in row order is timed. 0: the
         // rays in the order given.
         void SetImage(int width) { imageWidth = width; }
+        // RaycastClosest's work on each ray (WorldBVH::ClosestCounted, the same path and walk), outside
+        // the timed loops.
+        RayCounts Count(std::span<const Ray> rays) const;
         // Whether GameWorld has a batch closest-hit call (detected at compile time).
         static bool HasBatch();
         // A description of the batch call used, or why there is none.
@@ -91,6 +104,11 @@ namespace RaycastBench {
         // The rays of the next casts are whole rows of an image this wide (0: not an image); with
         // `tiles`, packets are 4x2 (8) or 4x4 (16) pixel tiles, else K consecutive rays.
         virtual void SetImage(int width, bool tiles) = 0;
+        // The intersect callbacks the current cast makes on `rays` (as SetCast and SetImage say),
+        // one per ray of a packet the callback is called for with that ray valid. The first call
+        // re-registers a counting callback and recommits the scene (the same build, rebuilt), so
+        // make it after every timed pass.
+        virtual RayCounts Count(std::span<const Ray> rays) = 0;
         // Whether the Embree library has native K-wide packet kernels for this CPU (after Build).
         virtual bool NativePackets(int width) const = 0;
     };

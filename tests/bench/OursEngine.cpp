@@ -28,6 +28,7 @@ namespace RaycastBench {
             std::int64_t ObjectListBytes() const {
                 return static_cast<std::int64_t>(gameObjects.capacity() * sizeof(gameObjects[0]));
             }
+            const WorldBVH& Structure() const { return accel; }
         };
 
         // Optional parts of GameWorld's API, detected so that the benchmark measures whichever
@@ -205,6 +206,21 @@ namespace RaycastBench {
                 break;
             }
         }
+    }
+
+    RayCounts OursEngine::Count(std::span<const Ray> rays) const {
+        WorldBVHDetail::QueryCounters c;
+        for (const Ray& r : rays) {
+            RayCollision hit;
+            impl->world.Structure().ClosestCounted(r, impl->settings, hit, c);
+        }
+        RayCounts out;
+        out.rays = rays.size();
+        out.nodes = c.walk.nodes;
+        out.leaves = c.walk.leaves;
+        out.boxPassed = c.walk.primitives;
+        out.shapeTests = c.shapeTests;
+        return out;
     }
 
     int OursEngine::Resolve(std::uintptr_t handle) const {

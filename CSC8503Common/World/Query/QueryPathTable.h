@@ -23,6 +23,8 @@ namespace NCL::CSC8503::WorldBVHDetail {
         // WorldBVH::ClosestPacket's.
         void (*closestPacket)(const QueryData&, const Ray*, int, const RaycastSettings&, bool interleave,
                               RayCollision*, uint8_t*);
+        // closest, adding what it did to the counters (WorldBVH::ClosestCounted).
+        bool (*closestCounted)(const QueryData&, const Ray&, const RaycastSettings&, RayCollision&, QueryCounters&);
     };
     extern const QueryPathFunctions BaselinePath;
 #if NCL_RAY_QUERY_X86_PATHS

@@ -41,9 +41,11 @@ bool Offer(const RayQueryFilter& filter, const Ray& r, const WorldBVHDetail::Slo
     return true;
 }
 
-// Walks every slot the ray may hit, calling visit(slot, tmax) (returns true to stop).
-template <class VisitFn>
-bool Visit(const WorldBVHDetail::QueryData& d, const Ray& r, float& tmax, VisitFn&& visit) {
+// Walks every slot the ray may hit, calling visit(slot, tmax) (returns true to stop). With Count,
+// adds the walk's nodes, leaf blocks and passed slots to *counters.
+template <bool Count = false, class VisitFn>
+bool Visit(const WorldBVHDetail::QueryData& d, const Ray& r, float& tmax, VisitFn&& visit,
+           BVH8::TraversalCounters* counters = nullptr) {
     for (GameObject* o : d.always) {
         if (visit(AlwaysSlot(*o), tmax)) {
             return true;
@@ -69,8 +71,8 @@ bool Visit(const WorldBVHDetail::QueryData& d, const Ray& r, float& tmax, VisitF
     };
     // Parenthesised: argument-dependent lookup would also find NCL::CSC8503's copy (BVH.h), which
     // is compiled for the baseline; this must be the copy of the enclosing namespace.
-    return (TraverseBVH8<Lanes, false>)(*d.deltaTree, br, tmax, onSlot(d.deltaShapes), pre(d.deltaShapes), nullptr) ||
-           (TraverseBVH8<Lanes, false>)(*d.mainTree, br, tmax, onSlot(d.mainShapes), pre(d.mainShapes), nullptr);
+    return (TraverseBVH8<Lanes, Count>)(*d.deltaTree, br, tmax, onSlot(d.deltaShapes), pre(d.deltaShapes), counters) ||
+           (TraverseBVH8<Lanes, Count>)(*d.mainTree, br, tmax, onSlot(d.mainShapes), pre(d.mainShapes), counters);
 }
 
 // The one traversal of every query: filters, tests and hands hits to the collector.
@@ -86,6 +88,25 @@ void Collect(const WorldBVHDetail::QueryData& d, const Ray& r, const RaycastSett
 bool Closest(const WorldBVHDetail::QueryData& d, const Ray& r, const RaycastSettings& settings, RayCollision& closest) {
     ClosestHitCollector collector(settings.maxDistance);
     Collect(d, r, settings, collector);
+    if (collector.HadHit()) {
+        closest = collector.Hit();
+    }
+    return collector.HadHit();
+}
+
+// Closest, adding to `counters` what its walk did and the shape tests it ran (slots past the filter).
+bool ClosestCounted(const WorldBVHDetail::QueryData& d, const Ray& r, const RaycastSettings& settings,
+                    RayCollision& closest, WorldBVHDetail::QueryCounters& counters) {
+    ClosestHitCollector collector(settings.maxDistance);
+    const RayQueryFilter filter(settings);
+    float tmax = collector.EarlyOutDistance();
+    Visit<true>(
+        d, r, tmax,
+        [&](const WorldBVHDetail::SlotShape& s, float& t) {
+            counters.shapeTests += filter.Passes(s.filterBits, s.object) ? 1u : 0u;
+            return Offer(filter, r, s, settings.hitFromInside, collector, t) && collector.ShouldEarlyOut();
+        },
+        &counters.walk);
     if (collector.HadHit()) {
         closest = collector.Hit();
     }

@@ -32,6 +32,14 @@ namespace NCL::CSC8503 {
         // Copies the object's filtered values (active flag and layer, world ID) into its slot.
         void CopyFilters(const GameObject& o, SlotShape& s);
 
+        // What one counted query did (WorldBVH::ClosestCounted): its walks' nodes, leaf blocks and
+        // slots whose box the ray passed, and the shape tests run (slots that passed the filter,
+        // objects of the always list included).
+        struct QueryCounters {
+            BVH8::TraversalCounters walk;
+            uint32_t shapeTests = 0;
+        };
+
         // What a query reads, for the per-instruction-set query paths (QueryPathTable.h): the
         // trees and their shape records in slot order, and the objects tested by every ray.
         struct QueryData {
@@ -96,6 +104,10 @@ namespace NCL::CSC8503 {
         // settings.maxDistance >= 0 (GameWorld checks).
         bool Closest(const Ray& r, const RaycastSettings& settings, RayCollision& closest) const;
         bool Any(const Ray& r, const RaycastSettings& settings, RayCollision& hit) const;
+        // Closest, on the same path and walk, adding what it did to `counters` (for measurements;
+        // the timed queries count nothing).
+        bool ClosestCounted(const Ray& r, const RaycastSettings& settings, RayCollision& closest,
+                            WorldBVHDetail::QueryCounters& counters) const;
         // Appends every hit, sorted by (distance, world ID).
         void All(const Ray& r, const RaycastSettings& settings, std::vector<RayCollision>& hits) const;
         // Closest for each of up to PacketRays rays, all valid, at once: one traversal for the

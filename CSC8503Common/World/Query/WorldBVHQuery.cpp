@@ -14,6 +14,11 @@ bool WorldBVH::Closest(const Ray& r, const RaycastSettings& settings, RayCollisi
     return WorldBVHDetail::ActiveQueryPath().closest(queryData, r, settings, closest);
 }
 
+bool WorldBVH::ClosestCounted(const Ray& r, const RaycastSettings& settings, RayCollision& closest,
+                              WorldBVHDetail::QueryCounters& counters) const {
+    return WorldBVHDetail::ActiveQueryPath().closestCounted(queryData, r, settings, closest, counters);
+}
+
 bool WorldBVH::Any(const Ray& r, const RaycastSettings& settings, RayCollision& hit) const {
     return WorldBVHDetail::ActiveQueryPath().any(queryData, r, settings, hit);
 }
