@@ -4,7 +4,6 @@
 # World -> Query -> Objects.
 add_library(CSC8503World STATIC
     Camera.cpp
-    CameraRays.cpp
     GameWorld.cpp
     ObjectRaycast.cpp
     Objects/GameObject.cpp
@@ -12,5 +11,10 @@ add_library(CSC8503World STATIC
 )
 target_include_directories(CSC8503World PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/Objects)
 add_subdirectory(Query)
+# The camera rays and GameWorld's queries, unless the exercise build (NCL_EXERCISE_DIR,
+# CSC8503/Exercise) takes them from a student's folder.
+if(NOT NCL_EXERCISE_DIR)
+    target_sources(CSC8503World PRIVATE CameraRays.cpp GameWorldQuery.cpp)
+endif()
 find_package(Threads REQUIRED)  # GameWorld::RaycastClosestBatch (std::jthread)
 target_link_libraries(CSC8503World PUBLIC CSC8503Collision Threads::Threads PRIVATE ncl_warnings)
