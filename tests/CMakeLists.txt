@@ -20,6 +20,6 @@ endforeach()
 # Robustness: the fuzz targets' replay test, and the demo's exit codes and hostile inputs run
 # through the real executable (tests/robustness/); the include-layering check (tests/layering/);
 # the benchmark's smoke run (tests/bench/).
-foreach(area fuzz robustness layering report junit bench Grader)
+foreach(area fuzz robustness layering report junit bench Grader Exercise)
     add_subdirectory(${area})
 endforeach()

@@ -5,6 +5,12 @@
 #                              (Assets/Scripts/demo.txt), writing PNGs and events.jsonl to out/
 #   tools/quickstart.sh test   installs what is missing, builds, runs the whole test suite; a test
 #                              that skips fails the run unless tests/skip-allowlist.txt says why
+#   tools/quickstart.sh exercise DIR
+#                              installs what is missing, builds the demo on the student's folder
+#                              DIR (tools/exercise.sh init DIR makes one; preset "exercise",
+#                              build/exercise) and runs the default script on it, writing PNGs,
+#                              events.jsonl and report.html to DIR/out/; exits with the demo's code
+#                              (1: an expect line of the script did not hold on DIR's code)
 # Installs with apt when run as root; otherwise prints the exact apt line and exits 3.
 # With CI=true it builds the "ci" preset (warnings are errors), else "default".
 # Exit codes: 0 success; 2 bad usage; 3 packages missing and not root; else the failing step's code.
@@ -14,7 +20,14 @@ cd "$(dirname "$0")/.."
 mode=${1:-}
 case "$mode" in
     demo | test) ;;
-    *) echo "usage: $0 demo|test" >&2; exit 2 ;;
+    exercise)
+        student=${2:-}
+        if [ -z "$student" ] || [ ! -f "$student/CollisionDetection.cpp" ]; then
+            echo "usage: $0 exercise DIR   (DIR: a student folder made by tools/exercise.sh init DIR)" >&2
+            exit 2
+        fi
+        student=$(cd "$student" && pwd -P) ;;
+    *) echo "usage: $0 demo|test|exercise DIR" >&2; exit 2 ;;
 esac
 
 packages=(
@@ -48,6 +61,13 @@ fi
 
 preset=default
 [ "${CI:-}" = "true" ] && preset=ci
+
+if [ "$mode" = exercise ]; then
+    # The exercise tree is its own (build/exercise); in CI its framework code keeps -Werror.
+    cmake --preset exercise -DNCL_EXERCISE_DIR="$student" -DNCL_WARNINGS_AS_ERRORS="$([ "$preset" = ci ] && echo ON || echo OFF)"
+    cmake --build --preset exercise   # the demo on the student's code
+    exec build/exercise/CSC8503/csc8503-demo Assets/Scripts/demo.txt --out "$student/out" --report
+fi
 
 cmake --preset "$preset"
 
