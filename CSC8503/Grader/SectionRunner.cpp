@@ -17,6 +17,7 @@
 #include <poll.h>
 #include <sstream>
 #include <sys/resource.h>
+#include <sys/time.h>
 #include <sys/wait.h>
 #include <typeinfo>
 #include <unistd.h>
@@ -267,7 +268,10 @@ namespace NCL::CSC8503::Grader {
                     const rlim_t bytes = static_cast<rlim_t>(limits.addressSpaceMiB) << 20;
                     SetLimit(RLIMIT_AS, bytes, bytes);
                 }
-                ::alarm(static_cast<unsigned>(left + 0.999));
+                itimerval wall{};  // SIGALRM at the section's limit (the parent kills 1 s later)
+                wall.it_value.tv_sec = static_cast<time_t>(left);
+                wall.it_value.tv_usec = static_cast<suseconds_t>((left - static_cast<double>(wall.it_value.tv_sec)) * 1e6);
+                ::setitimer(ITIMER_REAL, &wall, nullptr);
                 ChildMain(section, start, fds[1], limits);
             }
             ::close(fds[1]);
@@ -277,8 +281,9 @@ namespace NCL::CSC8503::Grader {
             std::size_t current = start;  // the check the child is in (last "S")
             bool inCheck = false;
             bool killed = false;
+            const Clock::time_point killAt = deadline + std::chrono::seconds(1);  // after the child's own alarm
             for (;;) {
-                const double ms = std::chrono::duration<double, std::milli>(deadline - Clock::now()).count();
+                const double ms = std::chrono::duration<double, std::milli>(killAt - Clock::now()).count();
                 if (ms <= 0) {
                     ::kill(pid, SIGKILL);
                     killed = true;

@@ -127,8 +127,10 @@ namespace NCL::CSC8503::Grader {
             }});
             s.checks.push_back({"behind", "a box behind the ray's origin is not hit", [](CheckContext& ctx) {
                 if (!AABBCase(ctx, "box ahead", Ray(Vector3(5, 0, 0), Forward), c, h)) return;
-                AABBCase(ctx, "the same box behind the origin", Ray(Vector3(5, 0, 0), Vector3(0, 0, 1)), c, h,
-                         "every plane is at a negative t");
+                if (!AABBCase(ctx, "the same box behind the origin", Ray(Vector3(5, 0, 0), Vector3(0, 0, 1)), c, h,
+                              "every plane is at a negative t")) return;
+                AABBCase(ctx, "a thin box just behind the origin", Ray(Vector3(0, 0, 0), Forward), Vector3(0, 0, 0.6f),
+                         Vector3(1, 1, 0.25f), "its faces are at t = -0.35 and -0.85: behind, however near");
             }});
             s.checks.push_back({"outside", "a plane crossing outside the box is no hit", [](CheckContext& ctx) {
                 if (!AABBCase(ctx, "dipping onto the +z face", Ray(Vector3(5, 2.5f, 0), Vector3(0, -0.3f, -1)), c, h)) return;

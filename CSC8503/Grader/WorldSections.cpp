@@ -143,7 +143,8 @@ namespace NCL::CSC8503::Grader {
             }});
             s.checks.push_back({"behind", "an object behind the ray is not the nearest", [](CheckContext& ctx) {
                 Scene w;
-                w.Box("behind", Vector3(0, 0, 5), Vector3(1, 1, 1));
+                // A thin box just behind the origin: its faces are at t = -0.35 and -0.85.
+                w.Box("behind", Vector3(0, 0, 0.6f), Vector3(1, 1, 0.25f));
                 w.Sphere("ahead", Vector3(0, 0, -10), 1);
                 const Ray r(Origin, Forward);
                 w.Cast(ctx, "a box behind the origin, a sphere ahead", r, true, w.Expected(r));

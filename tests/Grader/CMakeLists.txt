@@ -14,11 +14,19 @@ if(NOT NCL_STUDENT_FILES)
     set(NCL_STUDENT_FILES ${solution_files})  # the four files of a student folder
 endif()
 
+# Solutions graded as tools/grade.sh --sanitize does (ASan + UBSan): their mistake only shows so.
+set(sanitized_solutions overflow)
+
 function(ncl_grader_test name folder)
-    ncl_add_grader(grade-${name} "${folder}")
+    if(name IN_LIST sanitized_solutions)
+        ncl_add_grader(grade-${name} "${folder}" SANITIZE)
+    else()
+        ncl_add_grader(grade-${name} "${folder}")
+    endif()
     add_test(NAME Grader.${name} COMMAND ${Python3_EXECUTABLE} ${check} grade $<TARGET_FILE:grade-${name}> ${name} ${out}
                                          ${PROJECT_SOURCE_DIR})
-    set_tests_properties(Grader.${name} PROPERTIES TIMEOUT 120 FIXTURES_SETUP grader-runs)
+    set_tests_properties(Grader.${name} PROPERTIES TIMEOUT 120 FIXTURES_SETUP grader-runs
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endfunction()
 
 ncl_grader_test(template ${exercise}/Template)

@@ -7,7 +7,8 @@
         function named, and that the grade still finished in time; validates grade.xml against
         tests/junit/junit.xsd (xmllint) and that it holds one testcase per check.
   check_grades.py table OUT SOURCE_ROOT               Grader.EveryCheckFails: prints, for every
-        check, the solutions that fail it, and fails when a check is failed by none.
+        check, the solutions that give it a wrong answer (a crash or a time limit does not count),
+        and fails when a check is failed so by none but the template.
 Exit 0 pass, 1 fail, 2 bad usage.
 """
 import json
@@ -64,6 +65,24 @@ EXPECTED = {
     "plane-sign": {"fail": ["plane/front", "plane/back", "plane/tilted", "plane/parallel", "beyond/plane-distance",
                             "beyond/plane-behind"], "exit": 0},
     "triangle-edge": {"fail": ["triangle/*", "beyond/triangle-behind"], "exit": 0},
+    # radius - d instead of sqrt(r^2 - d^2): every hit off the centre line (world/mixed's ball is 0.2 off).
+    "sphere-no-sqrt": {"fail": ["sphere/hit", "sphere/beside", "sphere/pose", "world/mixed"], "exit": 1},
+    "sphere-tangent-misses": {"fail": ["sphere/grazing"], "exit": 1},
+    # No Sphere case: every object that is a sphere is never hit (the direct sphere tests pass).
+    "dispatch-missing-sphere": {"fail": ["dispatch/sphere", "dispatch/no-volume", "world/*", "layers/*",
+                                         "beyond/first-hit-copy"], "exit": 1},
+    # A box behind within 1 unit (the -1 start of the best t hides those further behind).
+    "box-no-behind-check": {"fail": ["aabb/behind", "world/behind"], "exit": 1},
+    "world-stops-at-no-volume": {"fail": ["world/no-volume"], "exit": 1},
+    "world-copies-on-miss": {"fail": ["world/miss", "layers/empty"], "exit": 1},
+    "sight-no-position": {"fail": ["sight/*"], "exit": 0},
+    # Graded with the sanitizers: every call of RayAABBIntersection is stopped by AddressSanitizer
+    # (the direct RayBoxIntersection check and the sphere-only checks pass).
+    "overflow": {"fail": ["dispatch/aabb", "aabb/faces", "aabb/oblique", "aabb/parallel", "aabb/behind", "aabb/outside",
+                          "aabb/inside", "aabb/grazing", "world/mixed", "world/behind", "world/miss", "beyond/box-leeway"],
+                 "exit": 1,
+                 "status": {"aabb/faces": ("crashed", "RayAABBIntersection")},
+                 "sanitizer": ("aabb/faces", "AddressSanitizer: heap-buffer-overflow", "sizes.data()[3]")},
     # Runaway code: the section it runs in fails (its first check using the function stops it),
     # every other section is graded as usual.
     "loop-forever": {"fail": ["dispatch/*", "sphere/*", "world/closest", "world/mixed", "world/no-volume",
@@ -166,6 +185,13 @@ def grade(exe, name, out, src):
             fail("%s: %s is %s in %s, expected %s in %s" % (name, k, c["status"], c.get("function"), status, function))
         if function not in r.stdout.decode(errors="replace"):
             fail("%s: the printed grade does not name %s" % (name, function))
+    if "sanitizer" in want:
+        k, headline, text = want["sanitizer"]
+        path = os.path.join(g["student"], "CollisionDetection.cpp")
+        line = [i + 1 for i, l in enumerate(open(path, encoding="utf-8")) if text in l][0]
+        where = "%s at CollisionDetection.cpp:%d" % (headline, line)
+        if not checks[k]["got"].startswith(where):
+            fail("%s: %s says %r, expected it to start with %r" % (name, k, checks[k]["got"], where))
     if "status" in want and seconds > RUNAWAY_SECONDS:
         fail("%s: the grade took %.1f s, more than %d s" % (name, seconds, RUNAWAY_SECONDS))
     for k in failing:
@@ -182,7 +208,7 @@ def table(out, src):
     if "solution" not in names:
         fail("no solution grade in %s" % out)
     grades = {n: checks_of(load(os.path.join(out, n, "grade.json"))) for n in names}
-    wrong = [n for n in names if n not in ("solution", "listings")]
+    wrong = [n for n in names if n != "solution"]
     missing = [n for n in EXPECTED if n not in names]
     if missing:
         fail("no grade for %s (run the Grader.* tests first)" % missing)
@@ -190,15 +216,17 @@ def table(out, src):
     print("%-*s  failed by" % (width, "check"))
     never = []
     for k in grades["solution"]:
-        by = [n for n in wrong if grades[n][k]["status"] != "passed"]
+        # A wrong answer, not a crash or a time limit: the check itself must be able to fail.
+        by = [n for n in wrong if grades[n][k]["status"] == "failed"]
         named = [n for n in by if n != "template"]
         print("%-*s  %s" % (width, k, ", ".join(named) + (" (and the template)" if "template" in by else "")
                             if by else "NONE"))
-        if not by:
+        if not named:
             never.append(k)
     if never:
-        fail("checks that no wrong solution fails: %s" % never)
-    print("ok: every one of %d checks is failed by at least one wrong solution" % len(grades["solution"]))
+        fail("checks that no wrong solution answers wrongly: %s" % never)
+    print("ok: each of the %d checks gives a wrong answer on at least one wrong solution besides the template"
+          % len(grades["solution"]))
     return 0
 
 
