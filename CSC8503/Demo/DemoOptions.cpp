@@ -31,7 +31,10 @@ std::optional<ExitCode> NCL::CSC8503::ParseDemoOptions(int argc, char** argv, De
     app.add_option("--scene", out.scene, "World to load (JSON, the --dump-scene format; default: Assets/Scenes/default.json)");
     app.add_flag("--update-goldens", out.updateGoldens, "expect image writes the frame as its golden instead of comparing (refused under CI=true)");
     app.add_option("--assets", out.assets, "Asset folder (Shaders/, Textures/, Scripts/)");
-    app.add_option("--msaa", msaa, "Multisample count for screenshots: 1 (off) or 4")->capture_default_str();
+    CLI::Option* msaaOption =
+        app.add_option("--msaa", msaa,
+                       "Multisample count for screenshots: 1 (off) or 4; default 4, or the most the GL driver has")
+            ->capture_default_str();
     app.add_flag("--no-shader-cache", out.noShaderCache,
                  "Tell Mesa not to write its shader cache (under $HOME/.cache by default)");
     app.add_flag("--report", out.report, "Write report.html in the output folder: the run in a browser, offline");
@@ -82,6 +85,7 @@ std::optional<ExitCode> NCL::CSC8503::ParseDemoOptions(int argc, char** argv, De
         return ExitCode::BadUsage;
     }
     out.msaa = msaa == "1" ? 1 : 4;
+    out.msaaGiven = msaaOption->count() > 0;
     if (out.updateGoldens && std::getenv("CI") && std::string(std::getenv("CI")) == "true") {
         std::fprintf(stderr, "--update-goldens is refused under CI=true: CI compares goldens and never rewrites them\n");
         return ExitCode::BadUsage;

@@ -22,6 +22,7 @@ namespace NCL::CSC8503 {
         bool updateGoldens = false;   // --update-goldens: `expect image` writes its golden
         std::string assets;       // empty: the compiled-in asset folder
         int msaa = 4;
+        bool msaaGiven = false;   // --msaa given: a count the driver lacks is an error, not a fallback
         bool noShaderCache = false;  // sets MESA_SHADER_CACHE_DISABLE=true before the GL context
         bool report = false;         // --report: report.html in --out (ReportPage.h)
         std::string junit;           // --junit NAME.xml inside --out (JUnitReport.h); empty: none

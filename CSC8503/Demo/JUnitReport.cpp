@@ -54,6 +54,8 @@ std::string NCL::CSC8503::JUnitXml(const RunRecord& run, const std::string& outD
     property("script", run.scriptFile);
     property("backend", run.backend);
     property("window", std::to_string(run.width) + "x" + std::to_string(run.height));
+    property("msaa", std::to_string(run.msaa));
+    if (!run.msaaNote.empty()) property("msaa-note", run.msaaNote);
     property("frames", std::to_string(run.frames));
     property("rays", std::to_string(run.rays.size()));
 

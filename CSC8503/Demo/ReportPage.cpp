@@ -113,6 +113,9 @@ document.body.dataset.overflowX=document.documentElement.scrollWidth>window.inne
         cell("seconds", Number(run.seconds, "%.2f"));
         h += "</div><p>Backend: <code>" + Escape(run.backend) + "</code>, MSAA " + std::to_string(run.msaa) +
              ", started " + Escape(run.timestamp) + ".</p>";
+        if (!run.msaaNote.empty()) {
+            h += "<p id=\"msaa-note\">MSAA: " + Escape(run.msaaNote) + ".</p>";
+        }
         if (!run.video.empty()) {
             std::string poster;
             for (const RecordedCapture& c : run.captures) {

@@ -37,6 +37,7 @@ namespace NCL::CSC8503 {
         int width = 0;
         int height = 0;
         int msaa = 1;
+        std::string msaaNote;                // why msaa is below the default, "" when it is not
         std::int64_t frames = 0;
         std::vector<RayEvent> rays;
         std::vector<RecordedCapture> captures;

@@ -54,11 +54,18 @@ endforeach()
 
 # Exact exit codes (and what a run leaves behind) through RunDemoExpecting.cmake.
 function(ncl_add_demo_exit_test name)
-    cmake_parse_arguments(PARSE_ARGV 1 arg "" "CODE;STDERR;RAYS;OUT;NO_DIR" "ARGS;ENVIRONMENT")
+    cmake_parse_arguments(PARSE_ARGV 1 arg "" "CODE;STDERR;STDOUT;RAYS;OUT;NO_DIR" "ARGS;ENVIRONMENT;FILES")
     list(JOIN arg_ARGS "|" joined)
     set(defs -DDEMO=$<TARGET_FILE:csc8503-demo> "-DARGS=${joined}" -DEXPECT_CODE=${arg_CODE} -DSKIP_CODE=3)
     if(DEFINED arg_STDERR)
         list(APPEND defs "-DEXPECT_STDERR=${arg_STDERR}")
+    endif()
+    if(DEFINED arg_STDOUT)
+        list(APPEND defs "-DEXPECT_STDOUT=${arg_STDOUT}")
+    endif()
+    if(DEFINED arg_FILES)
+        list(JOIN arg_FILES "|" files)
+        list(APPEND defs "-DEXPECT_FILES=${files}")
     endif()
     if(DEFINED arg_RAYS)
         list(APPEND defs -DEXPECT_RAYS=${arg_RAYS} -DOUT=${arg_OUT})
@@ -89,3 +96,16 @@ ncl_add_demo_exit_test(DemoExit.NclGlNope_Is3 CODE 3 STDERR "NCL_GL='nope'" ENVI
 ncl_add_demo_exit_test(DemoExit.MissingAssets_Is3 CODE 3 STDERR "no-such-assets"
     ARGS ${demo_scripts}/layers.txt --out ${demo_out}/missing-assets --assets ${demo_out}/no-such-assets)
 ncl_add_demo_exit_test(DemoExit.Help_Is0 CODE 0 ARGS --help)
+
+# The demo on softpipe (GL_MAX_SAMPLES 1) with no --msaa: it draws without multisampling, says so
+# once on stdout and in the JUnit properties, and every expect line of golden.txt holds; the
+# pictures themselves are compared by DemoGolden.* under GoldenSoftpipe. An explicit --msaa 4
+# stays an error. NCL_TEST_REQUIRE_GL: exit 3 (no context) fails here instead of skipping.
+set(softpipe_env "GALLIUM_DRIVER=softpipe;NCL_TEST_REQUIRE_GL=1")
+ncl_add_demo_exit_test(DemoSoftpipe.golden CODE 0 ENVIRONMENT ${softpipe_env}
+    STDOUT "OpenGL: [^ ]+ softpipe.*MSAA: the GL driver's GL_MAX_SAMPLES is 1: drawing with no multisampling, not the default 4x"
+    FILES ${demo_out}/softpipe-golden/junit.xml ${demo_out}/softpipe-golden/demo-sight.png
+    ARGS ${demo_scripts}/golden.txt --out ${demo_out}/softpipe-golden --size 640x360 --junit junit.xml)
+ncl_add_demo_exit_test(DemoSoftpipe.ExplicitMsaa4_Is3 CODE 3 ENVIRONMENT ${softpipe_env}
+    STDERR "framebuffer with 4 samples: GL_MAX_SAMPLES is 1"
+    ARGS ${demo_scripts}/golden.txt --out ${demo_out}/softpipe-msaa4 --size 640x360 --msaa 4)

@@ -101,12 +101,7 @@ TEST(DemoGolden, SelectionAndSightRay_FrontAndSide) {
     DemoOptions options;
     options.script = DemoSupport::Script("golden.txt").string();
     options.outDir = DemoSupport::FreshOutDir("golden").string();
-    options.gl = backend;
-    {
-        std::string why;
-        auto probe = GameRenderTestSupport::CreateMesaContext(why);
-        options.msaa = probe ? GameRenderTestSupport::MsaaSamples(*probe) : 4;  // softpipe: none
-    }
+    options.gl = backend;  // no msaa given: 4x, or the most the driver has (softpipe: none)
     const DemoSupport::RunResult r = DemoSupport::Run(options);
     ASSERT_EQ(r.code, ExitStatus(ExitCode::Success)) << r.err;
     const std::string renderer = DemoGoldenTests::RendererFromLog(r.out);

@@ -1,6 +1,6 @@
 # Runs the demo executable and checks its exact exit code (CTest alone only knows zero/non-zero):
 #   cmake -DDEMO=<exe> "-DARGS=<arg>|<arg>|..." -DEXPECT_CODE=<n>
-#         [-DEXPECT_STDERR=<regex>] [-DEXPECT_RAYS=<n> -DOUT=<dir>] [-DEXPECT_NO_DIR=<dir>]
+#         [-DEXPECT_STDERR=<regex>] [-DEXPECT_STDOUT=<regex>] [-DEXPECT_RAYS=<n> -DOUT=<dir>] [-DEXPECT_NO_DIR=<dir>]
 #         [-DEXPECT_FILES=<file>|<file>|...] [-DSKIP_CODE=<n>] -P RunDemoExpecting.cmake
 # EXPECT_RAYS counts the lines of <dir>/events.jsonl. EXPECT_NO_DIR must not exist afterwards
 # (a rejected script writes nothing). EXPECT_FILES must all exist afterwards (each is removed
@@ -34,6 +34,9 @@ if(NOT "${code}" STREQUAL "${EXPECT_CODE}")
 endif()
 if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
     message(FATAL_ERROR "stderr does not match '${EXPECT_STDERR}'")
+endif()
+if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
+    message(FATAL_ERROR "stdout does not match '${EXPECT_STDOUT}'")
 endif()
 if(DEFINED EXPECT_RAYS)
     file(STRINGS "${OUT}/events.jsonl" lines)

@@ -16,6 +16,14 @@ target_compile_definitions(SceneTests PRIVATE
     NCL_TEST_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/tests/Scripts"
     NCL_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
+# SceneDemo.UpdateGoldens_* again on Mesa's softpipe (GL_MAX_SAMPLES 1): the demo falls back to no
+# multisampling by itself; the test checks that softpipe drew, and a skip fails.
+add_test(NAME SceneDemoSoftpipe COMMAND SceneTests "--gtest_filter=SceneDemo.UpdateGoldens_*")
+set_tests_properties(SceneDemoSoftpipe PROPERTIES
+    ENVIRONMENT "GALLIUM_DRIVER=softpipe;NCL_EXPECT_GL_DRIVER=softpipe"
+    FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\]|\\] 0 tests from"
+    TIMEOUT 300)
+
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME Scene.SchemaValidates
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_scenes.py ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -107,7 +108,10 @@ namespace SceneDemoTests {
         NCL_DEMO_BACKEND_OR_SKIP(backend);
         // (Under CI=true the command line refuses --update-goldens: SceneDemo.UpdateGoldensRefusedUnderCI.
         // RunDemo is given the option directly here.)
-        const fs::path dir = Fresh("update-goldens");
+        // NCL_EXPECT_GL_DRIVER (SceneDemoSoftpipe): that driver must be the one that draws; its
+        // own folder, so that the two runs of this test may go at once.
+        const char* driver = std::getenv("NCL_EXPECT_GL_DRIVER");
+        const fs::path dir = Fresh(std::string("update-goldens") + (driver ? std::string("-") + driver : ""));
         WriteText(dir / "image.txt", "wait 1\nexpect image goldens/first.png\n");
         DemoOptions options;
         options.script = (dir / "image.txt").string();
@@ -118,6 +122,9 @@ namespace SceneDemoTests {
         // Without a golden: the expectation fails and names the missing file; the frame is kept.
         DemoSupport::RunResult run = DemoSupport::Run(options);
         EXPECT_EQ(run.code, 1);
+        if (driver) {
+            EXPECT_NE(run.out.find(std::string(" ") + driver + " "), std::string::npos) << run.out;
+        }
         EXPECT_NE(run.err.find("image.txt:2:1: expectation failed: "), std::string::npos) << run.err;
         EXPECT_NE(run.err.find("first.png"), std::string::npos) << run.err;
         EXPECT_TRUE(fs::exists(dir / "out" / "first.actual.png"));

@@ -81,7 +81,7 @@ std::optional<ExitCode> DemoSession::ApplyBefore(const ScriptFrame& frame, std::
             width = window->width;
             height = window->height;
             if (Status s = renderer->Resize(width, height); !s) {
-                return Fail(ExitCode::BadEnvironment, FramebufferAdvice(s.Message(), width, height, options.msaa));
+                return Fail(ExitCode::BadEnvironment, FramebufferAdvice(s.Message(), width, height, renderer->Samples()));
             }
             loop->SetScreenSize(Vector2(static_cast<float>(width), static_cast<float>(height)));
         } else if (const auto* placed = std::get_if<Commands::Camera>(c)) {

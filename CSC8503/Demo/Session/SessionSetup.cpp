@@ -1,6 +1,7 @@
 // Setting a run up: the script, the output plan, the scene, the GL context, the renderer, the log.
 #include "DemoSession.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -103,10 +104,24 @@ std::optional<ExitCode> DemoSession::Start() {
     renderOptions.width = width;
     renderOptions.height = height;
     renderOptions.samples = options.msaa;
+    std::string msaaNote;
+    if (!options.msaaGiven) {  // the default: the most samples the driver has, up to 4
+        GLint most = 1;
+        context->GL().glGetIntegerv(GL_MAX_SAMPLES, &most);
+        if (most < renderOptions.samples) {
+            renderOptions.samples = std::max(1, static_cast<int>(most));
+            const std::string wanted = std::to_string(options.msaa);
+            msaaNote = "the GL driver's GL_MAX_SAMPLES is " + std::to_string(most) + ": drawing with " +
+                       (renderOptions.samples == 1 ? std::string("no multisampling")
+                                                   : std::to_string(renderOptions.samples) + "x MSAA") +
+                       ", not the default " + wanted + "x (--msaa " + wanted + " would fail)";
+            Say("MSAA: %s\n", msaaNote.c_str());
+        }
+    }
     renderOptions.assetDir = assets;
     renderOptions.floorLayer = GameLayer::Floor;
     if (Status s = GameTechRenderer::Create(*context, renderOptions, renderer); !s) {
-        return Fail(ExitCode::BadEnvironment, FramebufferAdvice(s.Message(), width, height, options.msaa));
+        return Fail(ExitCode::BadEnvironment, FramebufferAdvice(s.Message(), width, height, renderOptions.samples));
     }
     game = std::make_unique<TutorialGame>(scene);
     if (!game->MissingAssets().empty()) {
@@ -119,7 +134,8 @@ std::optional<ExitCode> DemoSession::Start() {
     record.backend = context->Info().Describe();
     record.width = width;
     record.height = height;
-    record.msaa = options.msaa;
+    record.msaa = renderOptions.samples;
+    record.msaaNote = msaaNote;
     if (Status s = log.Open(*out, EventLogName); !s) {
         return Fail(ExitCode::IOFailure, s.Message());
     }
