@@ -61,7 +61,7 @@ if(TARGET GameTechRenderer AND TARGET CSC8503Script)
     target_include_directories(CSC8503Demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Demo
                                PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/Demo/Session)
     target_link_libraries(CSC8503Demo PUBLIC CSC8503Game CSC8503Records CSC8503Script GameTechRenderer OpenGLRendering
-        NCLVideo CLI11::CLI11 PRIVATE pugixml ncl_warnings)
+        NCLVideo CLI11::CLI11 PRIVATE CSC8503Text pugixml ncl_warnings)
 
     add_executable(csc8503-demo main.cpp)
     target_link_libraries(csc8503-demo PRIVATE CSC8503Demo ncl_warnings)

@@ -11,6 +11,10 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+
 int main(int argc, char** argv) {
     // A closed stdin, stdout or stderr would hand its number to the first output file opened, and
     // the run's messages would land in a PNG: hold each with /dev/null, and report a closed stdout.
@@ -31,5 +35,14 @@ int main(int argc, char** argv) {
         return NCL::CSC8503::ExitStatus(*code);
     }
     options.stdoutClosed = stdoutClosed;
-    return NCL::CSC8503::ExitStatus(NCL::CSC8503::RunDemo(options));
+    // Every read and write reports a status; an exception that still escapes is an I/O failure
+    // named with its path (exit 4), never an abort that leaves the lock file behind.
+    try {
+        return NCL::CSC8503::ExitStatus(NCL::CSC8503::RunDemo(options));
+    } catch (const std::filesystem::filesystem_error& e) {
+        std::fprintf(stderr, "csc8503-demo: %s\n", e.what());
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "csc8503-demo: unexpected failure: %s\n", e.what());
+    }
+    return NCL::CSC8503::ExitStatus(NCL::CSC8503::ExitCode::IOFailure);
 }

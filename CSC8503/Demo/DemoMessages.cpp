@@ -1,21 +1,38 @@
 #include "DemoMessages.h"
 
+#include "TextEscape.h"
+
 #include <cerrno>
 #include <cstdarg>
 #include <cstdio>
+#include <string>
 
 namespace {
     NCL::CSC8503::ProgressLine* progress = nullptr;
     int stdoutError = 0;
+
+    // The formatted line with control characters and malformed UTF-8 shown as escapes.
+    std::string TerminalLine(const char* format, va_list args) {
+        va_list copy;
+        va_copy(copy, args);
+        const int n = std::vsnprintf(nullptr, 0, format, copy);
+        va_end(copy);
+        if (n <= 0) return {};
+        std::string text(static_cast<std::size_t>(n) + 1, '\0');
+        std::vsnprintf(text.data(), text.size(), format, args);
+        text.resize(static_cast<std::size_t>(n));
+        return NCL::CSC8503::TerminalText(text);
+    }
 }
 
 void NCL::CSC8503::Say(const char* format, ...) {
     if (progress) progress->Clear();
     va_list args;
     va_start(args, format);
-    const int n = std::vprintf(format, args);
+    const std::string line = TerminalLine(format, args);
     va_end(args);
-    if ((n < 0 || std::fflush(stdout) != 0) && stdoutError == 0) {
+    const bool written = std::fwrite(line.data(), 1, line.size(), stdout) == line.size();
+    if ((!written || std::fflush(stdout) != 0) && stdoutError == 0) {
         stdoutError = errno != 0 ? errno : EIO;
     }
 }
@@ -24,8 +41,9 @@ void NCL::CSC8503::SayError(const char* format, ...) {
     if (progress) progress->Clear();
     va_list args;
     va_start(args, format);
-    std::vfprintf(stderr, format, args);
+    const std::string line = TerminalLine(format, args);
     va_end(args);
+    std::fwrite(line.data(), 1, line.size(), stderr);
 }
 
 NCL::CSC8503::ExitCode NCL::CSC8503::Fail(ExitCode code, const std::string& message) {

@@ -9,7 +9,8 @@
 #include <string>
 
 namespace NCL::CSC8503 {
-    // printf to stdout, remembering the first failure.
+    // printf to stdout, remembering the first failure. Both Say and SayError show control
+    // characters and malformed UTF-8 as escapes (TerminalText): names reach a terminal as text.
     void Say(const char* format, ...) __attribute__((format(printf, 1, 2)));
     // printf to stderr.
     void SayError(const char* format, ...) __attribute__((format(printf, 1, 2)));

@@ -59,6 +59,10 @@ std::optional<ExitCode> NCL::CSC8503::ParseDemoOptions(int argc, char** argv, De
         std::fprintf(stderr, "--out: the output folder name is empty\n");
         return ExitCode::BadUsage;
     }
+    if (app.count("--scene") > 0 && out.scene.empty()) {
+        std::fprintf(stderr, "--scene: the scene file name is empty; give a file, or leave --scene out for the default world\n");
+        return ExitCode::BadUsage;
+    }
     if (!out.junit.empty()) {
         if (const std::string why = CheckOutputName(out.junit, ".xml"); !why.empty()) {
             std::fprintf(stderr, "--junit: name '%s' %s (it is written inside --out)\n", out.junit.c_str(), why.c_str());

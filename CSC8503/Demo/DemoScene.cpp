@@ -1,5 +1,6 @@
 #include "DemoScene.h"
 
+#include "DemoMessages.h"
 #include "SceneJson.h"
 
 #include <nlohmann/json.hpp>
@@ -16,7 +17,7 @@ std::optional<ExitCode> NCL::CSC8503::LoadDemoScene(const DemoOptions& options, 
     const fs::path path = given ? fs::path(options.scene) : (assets / "Scenes" / "default.json").lexically_normal();
     SceneLoadResult loaded = LoadSceneFile(path);
     if (!loaded.Ok()) {
-        std::fprintf(stderr, "%s\n", loaded.error.c_str());
+        SayError("%s\n", loaded.error.c_str());
         return given ? ExitCode::BadUsage : ExitCode::BadEnvironment;
     }
     scene = std::make_shared<const SceneDescription>(std::move(loaded.scene));

@@ -1,5 +1,7 @@
 #include "JUnitReport.h"
 
+#include "TextEscape.h"
+
 #include <pugixml.hpp>
 
 #include <cstdio>
@@ -16,6 +18,9 @@ namespace {
     }
 
     std::string Stem(const std::string& file) { return std::filesystem::path(file).stem().string(); }
+
+    // Every string placed in the document: only characters XML 1.0 allows, valid UTF-8 whatever the input.
+    std::string Xml(const std::string& text) { return XmlText(text); }
 }
 
 std::string NCL::CSC8503::JUnitXml(const RunRecord& run, const std::string& outDir, const std::string& hostname) {
@@ -26,7 +31,7 @@ std::string NCL::CSC8503::JUnitXml(const RunRecord& run, const std::string& outD
 
     const std::string tests = std::to_string(run.expectations.size());
     const std::string failures = std::to_string(run.Failed());
-    const std::string suiteName = std::filesystem::path(run.scriptFile).filename().string();
+    const std::string suiteName = Xml(std::filesystem::path(run.scriptFile).filename().string());
 
     pugi::xml_node suites = doc.append_child("testsuites");
     suites.append_attribute("name") = "csc8503-demo";
@@ -43,13 +48,13 @@ std::string NCL::CSC8503::JUnitXml(const RunRecord& run, const std::string& outD
     suite.append_attribute("skipped") = "0";
     suite.append_attribute("time") = Seconds(run.seconds).c_str();
     suite.append_attribute("timestamp") = run.timestamp.substr(0, 19).c_str();  // the schema's form: no zone
-    suite.append_attribute("hostname") = hostname.c_str();
+    suite.append_attribute("hostname") = Xml(hostname).c_str();
 
     pugi::xml_node properties = suite.append_child("properties");
     auto property = [&](const char* name, const std::string& value) {
         pugi::xml_node p = properties.append_child("property");
         p.append_attribute("name") = name;
-        p.append_attribute("value") = value.c_str();
+        p.append_attribute("value") = Xml(value).c_str();
     };
     property("script", run.scriptFile);
     property("backend", run.backend);
@@ -59,27 +64,27 @@ std::string NCL::CSC8503::JUnitXml(const RunRecord& run, const std::string& outD
     property("frames", std::to_string(run.frames));
     property("rays", std::to_string(run.rays.size()));
 
-    const std::string classname = Stem(run.scriptFile);
+    const std::string classname = Xml(Stem(run.scriptFile));
     for (const RecordedExpectation& e : run.expectations) {
-        const std::string name = suiteName + ":" + std::to_string(e.line) + ": " + e.text;
+        const std::string name = suiteName + ":" + std::to_string(e.line) + ": " + Xml(e.text);
         pugi::xml_node testcase = suite.append_child("testcase");
         testcase.append_attribute("name") = name.c_str();
         testcase.append_attribute("classname") = classname.c_str();
         testcase.append_attribute("time") = Seconds(e.seconds).c_str();
         if (e.passed) continue;
         pugi::xml_node failure = testcase.append_child("failure");
-        failure.append_attribute("message") = e.why.c_str();
+        failure.append_attribute("message") = Xml(e.why).c_str();
         failure.append_attribute("type") = "expect";
         std::ostringstream body;
         body << run.scriptFile << ":" << e.line << ":" << e.column << ": expectation failed in frame " << e.frame
              << ": " << e.why;
-        failure.text().set(body.str().c_str());
+        failure.text().set(Xml(body.str()).c_str());
         if (!e.pictures.empty()) {
             std::string attachments;
             for (const std::string& picture : e.pictures) {
                 attachments += "[[ATTACHMENT|" + (std::filesystem::path(outDir) / picture).string() + "]]\n";
             }
-            testcase.append_child("system-out").text().set(attachments.c_str());
+            testcase.append_child("system-out").text().set(Xml(attachments).c_str());
         }
     }
     std::ostringstream text;

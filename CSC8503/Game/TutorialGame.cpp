@@ -5,7 +5,7 @@
 #include "CapsuleVolume.h"
 #include "CollisionDetection.h"
 #include "MeshVolume.h"
-#include "OBJLoader.h"
+#include "MeshFile.h"
 #include "OBBVolume.h"
 #include "Sampler.h"
 #include "SphereVolume.h"
@@ -45,7 +45,7 @@ const std::vector<TutorialGame::MaskChoice>& TutorialGame::MaskChoices() {
 TutorialGame::TutorialGame(unsigned worldSeed, const std::filesystem::path& assetDir) : seed(worldSeed) {
     std::string error;
     torusPath = std::filesystem::absolute(assetDir / "Meshes" / "torus.obj").lexically_normal().string();
-    if (!LoadOBJ((assetDir / "Meshes" / "torus.obj").string(), torusMesh, error)) {
+    if (!LoadMeshFile((assetDir / "Meshes" / "torus.obj").string(), torusMesh, error)) {
         missingAssets = error;
     }
     InitCamera();

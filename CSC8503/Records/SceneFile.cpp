@@ -1,7 +1,8 @@
 #include "SceneFile.h"
 
 #include "EditDistance.h"
-#include "OBJLoader.h"
+#include "InputFile.h"
+#include "MeshFile.h"
 
 #include <nlohmann/json.hpp>
 
@@ -10,10 +11,10 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
-#include <sstream>
+#include <optional>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 using namespace NCL;
 using namespace NCL::CSC8503;
@@ -37,13 +38,58 @@ namespace {
         return out;
     }
 
-    std::string Shown(const json& v) {   // a value as the message quotes it, at most 40 bytes
-        if (v.is_number_float() && !std::isfinite(v.get<double>())) {
-            const double d = v.get<double>();
-            return std::isnan(d) ? "nan" : d > 0 ? "inf" : "-inf";
+    // A value as the message quotes it: at most 40 bytes of its JSON, "..." when cut, written by
+    // an explicit walk that stops there (a value 100,000 arrays deep is never serialised whole).
+    std::string Shown(const json& v) {
+        constexpr std::size_t limit = 40;
+        std::string s;
+        struct Open {
+            const json* container;
+            json::const_iterator next;
+        };
+        std::vector<Open> open;
+        const json* value = &v;
+        while (s.size() <= limit) {
+            if (value) {
+                if (value->is_array() || value->is_object()) {
+                    s += value->is_array() ? '[' : '{';
+                    open.push_back({value, value->cbegin()});
+                } else if (value->is_number_float() && !std::isfinite(value->get<double>())) {
+                    const double d = value->get<double>();
+                    s += std::isnan(d) ? "nan" : d > 0 ? "inf" : "-inf";
+                } else if (value->is_string() && value->get_ref<const std::string&>().size() > limit) {
+                    s += json(value->get_ref<const std::string&>().substr(0, limit)).dump(-1, ' ', false,
+                                                                                         json::error_handler_t::replace);
+                } else {
+                    s += value->dump(-1, ' ', false, json::error_handler_t::replace);
+                }
+                value = nullptr;
+                continue;
+            }
+            if (open.empty()) break;
+            Open& top = open.back();
+            if (top.next == top.container->cend()) {
+                s += top.container->is_array() ? ']' : '}';
+                open.pop_back();
+                continue;
+            }
+            if (top.next != top.container->cbegin()) s += ',';
+            if (top.container->is_object()) {
+                s += json(top.next.key()).dump(-1, ' ', false, json::error_handler_t::replace) + ':';
+            }
+            value = &*top.next;
+            ++top.next;
         }
-        std::string s = v.dump(-1, ' ', false, json::error_handler_t::replace);
-        return s.size() > 40 ? s.substr(0, 37) + "..." : s;
+        return s.size() > limit ? s.substr(0, limit - 3) + "..." : s;
+    }
+
+    // A name or key as a message quotes it: at most 40 bytes, cut on a UTF-8 boundary, "..." when cut.
+    std::string Excerpt(std::string_view name) {
+        constexpr std::size_t limit = 40;
+        if (name.size() <= limit) return std::string(name);
+        std::size_t cut = limit - 3;
+        while (cut > 0 && (static_cast<unsigned char>(name[cut]) & 0xC0) == 0x80) --cut;
+        return std::string(name.substr(0, cut)) + "...";
     }
 
     std::string Format(double v) {
@@ -62,7 +108,7 @@ namespace {
             if (!found) {
                 const auto near = ClosestName(key, known);
                 Broken(at + "/" + PointerToken(key),
-                       "unknown field '" + key + "'" + (near ? " (did you mean '" + std::string(*near) + "'?)" : ""));
+                       "unknown field '" + Excerpt(key) + "'" + (near ? " (did you mean '" + std::string(*near) + "'?)" : ""));
             }
         }
     }
@@ -197,7 +243,7 @@ namespace {
             auto [it, inserted] = meshes.try_emplace(out.obj);
             if (inserted) {
                 std::string error;
-                if (!LoadOBJ(out.obj, it->second, error)) {
+                if (!LoadMeshFile(out.obj, it->second, error)) {
                     meshes.erase(it);
                     Broken(at + "/obj", error);
                 }
@@ -243,7 +289,7 @@ namespace {
             }
             out.name = name.get<std::string>();
             if (auto [it, inserted] = names.try_emplace(out.name, index); !inserted) {
-                Broken(at + "/name", "duplicate name '" + out.name + "' (first at /objects/" +
+                Broken(at + "/name", "duplicate name '" + Excerpt(out.name) + "' (first at /objects/" +
                                          std::to_string(it->second) + ")");
             }
             if (o.contains("id") && !(o["id"].is_number_integer() && o["id"].get<std::int64_t>() >= 0)) {
@@ -301,7 +347,7 @@ namespace {
                                                        : depth == 2 ? "/" + PointerToken(topKey)
                                                        : inObjects  ? "/objects/" + std::to_string(index)
                                                                     : "";
-                            Broken(prefix + "/" + PointerToken(k), "duplicate field '" + k + "'");
+                            Broken(prefix + "/" + PointerToken(k), "duplicate field '" + Excerpt(k) + "'");
                         }
                     }
                     keys[d].push_back(k);
@@ -335,6 +381,39 @@ namespace {
         }
     };
 
+    // Accepts everything; remembers where parsing failed and the token there.
+    struct FailurePlace : json::json_sax_t {
+        std::size_t position = 0;
+        std::string token;
+        bool failed = false;
+        bool null() override { return true; }
+        bool boolean(bool) override { return true; }
+        bool number_integer(number_integer_t) override { return true; }
+        bool number_unsigned(number_unsigned_t) override { return true; }
+        bool number_float(number_float_t, const string_t&) override { return true; }
+        bool string(string_t&) override { return true; }
+        bool binary(binary_t&) override { return true; }
+        bool start_object(std::size_t) override { return true; }
+        bool key(string_t&) override { return true; }
+        bool end_object() override { return true; }
+        bool start_array(std::size_t) override { return true; }
+        bool end_array() override { return true; }
+        bool parse_error(std::size_t at, const std::string& last, const json::exception&) override {
+            position = at;
+            token = last;
+            failed = true;
+            return false;
+        }
+    };
+
+    // The 0-based offset and text of the number that overflowed, from the parser's own position.
+    std::optional<std::pair<std::size_t, std::string>> FirstOverflow(std::string_view text) {
+        FailurePlace place;
+        json::sax_parse(text.begin(), text.end(), &place);
+        if (!place.failed || place.token.size() > place.position) return std::nullopt;
+        return std::make_pair(place.position - place.token.size(), place.token);
+    }
+
     // Line and column (1-based, bytes) of the byte at 0-based `offset`.
     std::string LineColumn(std::string_view text, std::size_t offset) {
         offset = std::min(offset, text.size());
@@ -364,17 +443,12 @@ SceneLoadResult NCL::CSC8503::ParseScene(std::string_view text, const std::strin
         what = colon == std::string::npos ? what : what.substr(colon + 2);
         result.error = fileName + ":" + LineColumn(text, e.byte == 0 ? 0 : e.byte - 1) + ": " + what;
     } catch (const json::out_of_range& e) {
-        // 406, "number overflow parsing '1e999'": no byte offset, but the token is quoted; its
-        // first occurrence in the text is the place (a scene number must be a finite float).
-        const std::string what = e.what();
-        const std::size_t open = what.find('\'');
-        const std::size_t close = open == std::string::npos ? open : what.find('\'', open + 1);
-        const std::string token = close == std::string::npos ? std::string() : what.substr(open + 1, close - open - 1);
-        const std::size_t at = token.empty() ? std::string_view::npos : text.find(token);
-        result.error = at == std::string_view::npos
-                           ? fileName + ": " + what
-                           : fileName + ":" + LineColumn(text, at) + ": number '" + token +
-                                 "' is not a finite number (beyond float range)";
+        // 406, "number overflow parsing '1e999'": the DOM parser drops the place, a SAX pass over
+        // the same text reports it (the end of the token; a scene number must be a finite float).
+        const std::optional<std::pair<std::size_t, std::string>> at = FirstOverflow(text);
+        result.error = at ? fileName + ":" + LineColumn(text, at->first) + ": number '" + Excerpt(at->second) +
+                                "' is not a finite number (beyond float range)"
+                          : fileName + ": " + e.what();
     } catch (const std::bad_alloc&) {
         result.error = fileName + ": out of memory while reading the scene";
     } catch (const json::exception& e) {
@@ -384,28 +458,12 @@ SceneLoadResult NCL::CSC8503::ParseScene(std::string_view text, const std::strin
 }
 
 SceneLoadResult NCL::CSC8503::LoadSceneFile(const fs::path& path) {
+    static_assert(SceneLimits::MaxFileBytes == Rendering::SceneInput.maxBytes);
     SceneLoadResult result;
-    const std::string name = path.string();
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) {
-        result.error = name + ": cannot read scene: Is a directory";
+    std::string text;
+    if (const Rendering::Status read = Rendering::ReadInputFile(path, Rendering::SceneInput, text); !read) {
+        result.error = read.Message();
         return result;
     }
-    const std::uintmax_t bytes = fs::file_size(path, ec);
-    if (!ec && bytes > SceneLimits::MaxFileBytes) {
-        result.error = name + ": the file is " + std::to_string(bytes) + " bytes; a scene may be at most " +
-                       std::to_string(SceneLimits::MaxFileBytes) + " bytes";
-        return result;
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        result.error = name + ": cannot read scene: " + std::generic_category().message(errno);
-        return result;
-    }
-    std::string text(std::istreambuf_iterator<char>(in), {});
-    if (in.bad()) {
-        result.error = name + ": cannot read scene: read failed";
-        return result;
-    }
-    return ParseScene(text, name, path.parent_path());
+    return ParseScene(text, path.string(), path.parent_path());
 }

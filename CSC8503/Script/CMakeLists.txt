@@ -9,4 +9,4 @@ add_library(CSC8503Script STATIC
     ScriptRunner.cpp
 )
 target_include_directories(CSC8503Script PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(CSC8503Script PUBLIC CSC8503Common PRIVATE CSC8503Text ncl_warnings)
+target_link_libraries(CSC8503Script PUBLIC CSC8503Common PRIVATE CSC8503Text NCLFileIO ncl_warnings)

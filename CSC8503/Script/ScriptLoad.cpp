@@ -1,17 +1,17 @@
-// The script from a file (LoadScript, bounded read) and the diagnostics as text; the parsing
+// The script from a file (LoadScript, through ReadInputFile) and the diagnostics as text; the parsing
 // itself is ScriptParser.cpp.
 #include "ScriptParser.h"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
+#include "InputFile.h"
+
 #include <exception>
-#include <memory>
 #include <new>
 #include <string>
 
 using namespace NCL;
 using namespace NCL::CSC8503;
+
+static_assert(ScriptLimits::MaxScriptBytes == Rendering::ScriptInput.maxBytes);
 
 std::string ScriptDiagnostic::ToString() const {
     if (line <= 0) {
@@ -36,27 +36,11 @@ ScriptParseResult NCL::CSC8503::LoadScript(const std::string& path, const Script
         return r;
     };
     try {
-        errno = 0;
-        std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-        if (!file) {
-            return fail(std::string("cannot read script: ") + std::strerror(errno != 0 ? errno : ENOENT));
-        }
-        // Read at most one byte past the limit: a device or pipe that never ends is cut off.
         std::string text;
-        char buffer[1 << 16];
-        while (text.size() <= ScriptLimits::MaxScriptBytes) {
-            const std::size_t got = std::fread(buffer, 1, sizeof(buffer), file.get());
-            text.append(buffer, got);
-            if (got < sizeof(buffer)) {
-                break;
-            }
-        }
-        if (std::ferror(file.get())) {
-            return fail(std::string("cannot read script: ") + std::strerror(errno != 0 ? errno : EIO));
-        }
-        if (text.size() > ScriptLimits::MaxScriptBytes) {
-            return fail("the script is larger than " + std::to_string(ScriptLimits::MaxScriptBytes) +
-                        " bytes, the most allowed");
+        if (const Rendering::Status read = Rendering::ReadInputFile(path, Rendering::ScriptInput, text); !read) {
+            // The reader's message starts "<path>: "; the diagnostic adds the path itself.
+            const std::string& message = read.Message();
+            return fail(message.starts_with(path + ": ") ? message.substr(path.size() + 2) : message);
         }
         return ParseScript(text, path, options);
     } catch (const std::bad_alloc&) {

@@ -2,29 +2,59 @@
 
 #include <tiny_obj_loader.h>
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <iterator>
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdlib>
+#include <string_view>
 
 using namespace NCL::CSC8503;
 
-bool NCL::CSC8503::LoadOBJ(const std::string& path, std::shared_ptr<const TriangleMesh>& out, std::string& error) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        error = path + ": cannot read: " + std::strerror(errno);
-        return false;
+namespace {
+    // The first "v" line whose x, y or z is not a finite number, as "<line>: ...", or "".
+    // tinyobjloader turns such a coordinate into 0 without a word.
+    std::string BadVertex(const std::string& text) {
+        std::size_t line = 0;
+        for (std::size_t start = 0; start < text.size();) {
+            std::size_t end = text.find('\n', start);
+            if (end == std::string::npos) end = text.size();
+            ++line;
+            std::string_view row(text.data() + start, end - start);
+            start = end + 1;
+            const std::size_t first = row.find_first_not_of(" \t");
+            if (first == std::string_view::npos || row.size() < first + 2 || row[first] != 'v' ||
+                (row[first + 1] != ' ' && row[first + 1] != '\t')) {
+                continue;
+            }
+            row.remove_prefix(first + 2);
+            static constexpr const char* axes[] = {"x", "y", "z"};
+            for (const char* axis : axes) {
+                const std::size_t from = row.find_first_not_of(" \t\r");
+                if (from == std::string_view::npos) {
+                    return std::to_string(line) + ": vertex " + axis + " is missing";
+                }
+                row.remove_prefix(from);
+                const std::size_t length = std::min(row.find_first_of(" \t\r"), row.size());
+                const std::string token(row.substr(0, length));
+                row.remove_prefix(length);
+                char* stop = nullptr;
+                const double value = std::strtod(token.c_str(), &stop);
+                if (stop != token.c_str() + token.size() || !std::isfinite(value) || std::fabs(value) > FLT_MAX) {
+                    const std::string shown = token.size() > 40 ? token.substr(0, 37) + "..." : token;
+                    return std::to_string(line) + ": vertex " + axis + " '" + shown + "' is not a finite number";
+                }
+            }
+        }
+        return {};
     }
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) {
-        error = path + ": cannot read: " + std::strerror(errno);
-        return false;
-    }
-    return LoadOBJFromText(text, path, out, error);
 }
 
 bool NCL::CSC8503::LoadOBJFromText(const std::string& text, const std::string& path, std::shared_ptr<const TriangleMesh>& out,
                           std::string& error) {
+    if (const std::string bad = BadVertex(text); !bad.empty()) {
+        error = path + ":" + bad;
+        return false;
+    }
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;

@@ -18,6 +18,7 @@ add_library(NCLFileIO STATIC
     AtomicFile.cpp
     Image.cpp
     ImageReader.cpp
+    InputFile.cpp
     OutputFolder.cpp
     PendingFile.cpp
     ImageCompare.cpp

@@ -1,12 +1,11 @@
 #include "ImageReader.h"
 
-#include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <mutex>
 #include <string>
 #include <vector>
+
+#include "InputFile.h"
 
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
@@ -111,16 +110,11 @@ namespace NCL::Rendering {
     }
 
     Status ReadImage(const std::filesystem::path& path, Image& out) {
-        errno = 0;
-        std::ifstream file(path, std::ios::binary);
-        if (!file) {
-            return Status::Error(path.string() + ": " + std::strerror(errno ? errno : ENOENT));
+        std::string bytes;
+        if (Status read = ReadInputFile(path, ImageInput, bytes); !read) {
+            return read;
         }
-        std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-        if (file.bad()) {
-            return Status::Error(path.string() + ": read failed: " + std::strerror(errno ? errno : EIO));
-        }
-        if (Status decoded = DecodeImage(bytes.data(), bytes.size(), out); !decoded) {
+        if (Status decoded = DecodeImage(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), out); !decoded) {
             return Status::Error(path.string() + ": " + decoded.Message());
         }
         return Status::Ok();

@@ -15,7 +15,7 @@ namespace NCL::Rendering {
     // Decodes `size` bytes of PNG; on failure `out` is untouched and the status gives the reason
     // ("image decode: <stb's reason>", or "image decode: WxH is larger than ...").
     Status DecodeImage(const std::uint8_t* data, std::size_t size, Image& out);
-    // Reads and decodes a file: "<path>: <strerror>" when it cannot be read, "<path>: <stb's
-    // reason>" when it is not an image stb_image understands.
+    // Reads (ReadInputFile, ImageInput) and decodes a file: the reader's message when it cannot be
+    // read, "<path>: image decode: <stb's reason>" when it is not an image stb_image understands.
     Status ReadImage(const std::filesystem::path& path, Image& out);
 }

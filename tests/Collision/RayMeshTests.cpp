@@ -8,12 +8,11 @@
 #include "OBJLoader.h"
 
 #include <cstdio>
-#include <fstream>
 #include <random>
 
 namespace RayMeshTestsHelpers {
     using namespace ShapeTestUtils;
-    using NCL::CSC8503::LoadOBJ;
+    using NCL::CSC8503::LoadOBJFromText;
     using NCL::CSC8503::MeshVolume;
     using NCL::CSC8503::TriangleMesh;
 
@@ -35,12 +34,6 @@ namespace RayMeshTestsHelpers {
         std::string error;
         EXPECT_TRUE(TriangleMesh::Create(v, faces, *mesh, error)) << error;
         return mesh;
-    }
-
-    std::string WriteTemp(const std::string& name, const std::string& text) {
-        const std::string path = ::testing::TempDir() + name;
-        std::ofstream(path) << text;
-        return path;
     }
 
     TEST(RayMesh, BoxMesh_AgreesWithOBBOfTheSameSize) {
@@ -192,38 +185,42 @@ namespace RayMeshTestsHelpers {
 
     TEST(OBJLoader, QuadFile_IsTriangulated) {
         // A unit quad in the XY plane written as one 4-sided face: two triangles.
-        const std::string path = WriteTemp("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
         std::shared_ptr<const TriangleMesh> mesh;
         std::string error;
-        ASSERT_TRUE(LoadOBJ(path, mesh, error)) << error;
+        ASSERT_TRUE(LoadOBJFromText("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n", "quad.obj", mesh, error)) << error;
         EXPECT_EQ(mesh->TriangleCount(), 2u);
         RayCollision c;
         EXPECT_TRUE(mesh->RaycastLocal(Ray({0.75f, 0.25f, 5}, {0, 0, -1}), c, false));
         EXPECT_FLOAT_EQ(c.rayDistance, 5.0f);
     }
 
-    TEST(OBJLoader, MissingFile_NamesThePathAndReason) {
+    TEST(OBJLoader, VertexThatIsNotANumber_NamesTheLine) {
+        // tinyobjloader alone reads "nan" and "abc" as 0: the loader refuses them with the line.
         std::shared_ptr<const TriangleMesh> mesh;
         std::string error;
-        EXPECT_FALSE(LoadOBJ("/nonexistent/mesh.obj", mesh, error));
-        EXPECT_EQ(error, "/nonexistent/mesh.obj: cannot read: No such file or directory");
+        EXPECT_FALSE(LoadOBJFromText("v 0 0 0\nv nan nan nan\nv 0 1 0\nf 1 2 3\n", "m.obj", mesh, error));
+        EXPECT_EQ(error, "m.obj:2: vertex x 'nan' is not a finite number");
+        EXPECT_FALSE(LoadOBJFromText("v 0 0 0\nv 1 0 0\n  v 0 abc 0\nf 1 2 3\n", "m.obj", mesh, error));
+        EXPECT_EQ(error, "m.obj:3: vertex y 'abc' is not a finite number");
+        EXPECT_FALSE(LoadOBJFromText("v 0 0 1e39\n", "m.obj", mesh, error));
+        EXPECT_EQ(error, "m.obj:1: vertex z '1e39' is not a finite number");
+        EXPECT_FALSE(LoadOBJFromText("v 0 0\n", "m.obj", mesh, error));
+        EXPECT_EQ(error, "m.obj:1: vertex z is missing");
         EXPECT_EQ(mesh, nullptr);
     }
 
     TEST(OBJLoader, FaceIndexOutOfRange_IsAnError) {
-        const std::string path = WriteTemp("bad-index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
         std::shared_ptr<const TriangleMesh> mesh;
         std::string error;
-        EXPECT_FALSE(LoadOBJ(path, mesh, error));
-        EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << error;
+        EXPECT_FALSE(LoadOBJFromText("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "bad-index.obj", mesh, error));
+        EXPECT_EQ(error.rfind("bad-index.obj: ", 0), 0u) << error;
         EXPECT_EQ(mesh, nullptr);
     }
 
     TEST(OBJLoader, NoFaces_IsAnError) {
-        const std::string path = WriteTemp("no-faces.obj", "# nothing but a comment\nv 0 0 0\n");
         std::shared_ptr<const TriangleMesh> mesh;
         std::string error;
-        EXPECT_FALSE(LoadOBJ(path, mesh, error));
+        EXPECT_FALSE(LoadOBJFromText("# nothing but a comment\nv 0 0 0\n", "no-faces.obj", mesh, error));
         EXPECT_NE(error.find("whole number of triangles"), std::string::npos) << error;
     }
 }

@@ -11,7 +11,7 @@
 #include "GameRenderTestSupport.h"
 #include "MeshVolume.h"
 #include "OBBVolume.h"
-#include "OBJLoader.h"
+#include "MeshFile.h"
 #include "SphereVolume.h"
 
 using namespace NCL;
@@ -138,7 +138,7 @@ TEST(PickMap, MeshObjects_AgreeWithMouseRays) {
     NCL_GAME_RENDERER_OR_SKIP(ctx, renderer);
     std::shared_ptr<const TriangleMesh> torus;
     std::string error;
-    ASSERT_TRUE(LoadOBJ(std::string(NCL_ASSET_DIR) + "Meshes/torus.obj", torus, error)) << error;
+    ASSERT_TRUE(LoadMeshFile(std::string(NCL_ASSET_DIR) + "Meshes/torus.obj", torus, error)) << error;
     TutorialGame game;
     GameWorld& world = game.GetWorld();
     const Vector3 positions[] = {{-20, 12, 30}, {-14, 12, 26}};

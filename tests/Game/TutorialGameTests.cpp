@@ -98,7 +98,7 @@ TEST_F(TutorialGameTest, EveryVolumeTypeIsPresent_EachOnItsLayer) {
 TEST_F(TutorialGameTest, MissingMeshFile_WorldWithoutTorus_AndTheReason) {
     // An asset folder without Meshes/torus.obj: the grid and floor are built, the torus is not.
     TutorialGame game(1234, "/nonexistent-assets");
-    EXPECT_EQ(game.MissingAssets(), "/nonexistent-assets/Meshes/torus.obj: cannot read: No such file or directory");
+    EXPECT_EQ(game.MissingAssets(), "/nonexistent-assets/Meshes/torus.obj: cannot read mesh: No such file or directory");
     EXPECT_EQ(game.GetWorld().GetObjectCount(), 101u);
 }
 

@@ -3,6 +3,7 @@ ncl_add_test_area(RenderingTests
     GLFunctionsTests.cpp
     HeadlessContextTests.cpp
     ImageTests.cpp
+    InputFileTests.cpp
     OffscreenFramebufferTests.cpp
     OGLShaderTests.cpp
     OutputFolderTests.cpp

@@ -142,9 +142,9 @@ namespace OGLShaderTests {
     TEST_P(ShaderOnEachBackend, MissingGeometryFileIsNamedWithTheSystemReason) {
         NCL_CREATE_CONTEXT_OR_SKIP(context, GetParam());
         OGLShader shader(context->GL());
-        const Status status = shader.Load(OGLShaderTests::kShaders, "colour.vert", "colour.frag", "missing.geom");
+        const Status status = shader.Load(kShaders, "colour.vert", "colour.frag", "missing.geom");
         ASSERT_FALSE(status.IsOk());
-        EXPECT_EQ(status.Message(), (OGLShaderTests::kShaders / "missing.geom").string() + ": No such file or directory");
+        EXPECT_EQ(status.Message(), (kShaders / "missing.geom").string() + ": No such file or directory");
         EXPECT_FALSE(shader.IsLoaded());
     }
 

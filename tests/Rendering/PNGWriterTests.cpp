@@ -121,7 +121,7 @@ namespace PNGWriterTests {
         Image image;
         const Status status = ReadImage("/nonexistent/golden.png", image);
         ASSERT_FALSE(status.IsOk());
-        EXPECT_EQ(status.Message(), "/nonexistent/golden.png: No such file or directory");
+        EXPECT_EQ(status.Message(), "/nonexistent/golden.png: cannot read image: No such file or directory");
     }
 
     TEST(ImageReader, NotAnImageIsReportedWithThePath) {

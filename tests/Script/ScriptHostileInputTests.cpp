@@ -144,12 +144,12 @@ TEST(ScriptHostileInput, FileErrorsNameTheFile) {
               file.path.string() + ":2:1: unknown command 'clik' (did you mean 'click'?)\n");
 }
 
-TEST(ScriptHostileInput, EndlessDeviceIsCutOff) {
+TEST(ScriptHostileInput, DeviceIsNotAScript) {
     if (!std::filesystem::exists("/dev/zero")) {
         GTEST_SKIP() << "no /dev/zero";
     }
     const ScriptParseResult r = LoadScript("/dev/zero");
-    EXPECT_EQ(r.ErrorText(), "/dev/zero: the script is larger than 67108864 bytes, the most allowed\n");
+    EXPECT_EQ(r.ErrorText(), "/dev/zero: cannot read script: it is a character device, not a regular file\n");
 }
 
 TEST(ScriptHostileInput, OversizedTextIsRejectedWhole) {

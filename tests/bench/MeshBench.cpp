@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -357,7 +359,9 @@ namespace RaycastBench {
         bool ok = true;
         std::shared_ptr<const TriangleMesh> torus;
         std::string error;
-        if (LoadOBJ(std::string(NCL_ASSET_DIR) + "Meshes/torus.obj", torus, error)) {
+        std::ifstream torusFile(std::string(NCL_ASSET_DIR) + "Meshes/torus.obj", std::ios::binary);
+        const std::string torusText((std::istreambuf_iterator<char>(torusFile)), std::istreambuf_iterator<char>());
+        if (LoadOBJFromText(torusText, "Assets/Meshes/torus.obj", torus, error)) {
             ok = RunMesh("torus (Assets/Meshes/torus.obj)", {torus->Vertices().begin(), torus->Vertices().end()},
                          {torus->Indices().begin(), torus->Indices().end()}, o, avx512) && ok;
         } else {

@@ -27,7 +27,8 @@ set(NCL_ROBUSTNESS_CASES
     StaleTemporaries SigTerm SigInt
     OutEmpty MsaaNotAllowed EmptyScriptArgument OutDanglingSymlink ClickAtWidth ExpectQuotesBoth NoShaderCache FramebufferTooBig
     VideoUnknownExtension VideoHugeWindow VideoOddSize VideoNoEncoder VideoUnwritable VideoSizeLimit JUnitBadName
-    ReportOwnOutput ReportAfterFailedExpect VideoStoppedBySignal ProgressOnTerminal)
+    ReportOwnOutput ReportAfterFailedExpect VideoStoppedBySignal ProgressOnTerminal
+    InputSpecialFiles StopWhileLoading InputDeepNesting InputNamesNotText)
 foreach(case ${NCL_ROBUSTNESS_CASES})
     add_test(NAME Robustness.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_cases.sh ${case})
     set_tests_properties(Robustness.${case} PROPERTIES

@@ -175,7 +175,7 @@ case "$case_name" in
         run 3 "assets/Shaders/overlay.vert" script.txt --out out --assets assets ;;
     TextureMissing)
         copy_assets && rm assets/Textures/checkerboard.png
-        run 3 "assets/Textures/checkerboard.png: No such file or directory" script.txt --out out --assets assets ;;
+        run 3 "assets/Textures/checkerboard.png: cannot read image: No such file or directory" script.txt --out out --assets assets ;;
     TextureCorrupt)
         copy_assets && head -c 40 "$SRC/Assets/Textures/checkerboard.png" >assets/Textures/checkerboard.png
         run 3 "assets/Textures/checkerboard.png: image decode:" script.txt --out out --assets assets
@@ -185,7 +185,7 @@ case "$case_name" in
         run 3 "assets/Textures/checkerboard.png: image decode:" script.txt --out out --assets assets ;;
     MeshMissing)
         copy_assets && rm assets/Meshes/torus.obj
-        run 3 "assets/Meshes/torus.obj: cannot read: No such file or directory" script.txt --out out --assets assets
+        run 3 "assets/Meshes/torus.obj: cannot read mesh: No such file or directory" script.txt --out out --assets assets
         [ ! -e out/events.jsonl ] || fail "an event log was started" ;;
     MeshBroken)
         copy_assets && printf 'v 0 0 0\nf 1 2 9\n' >assets/Meshes/torus.obj

@@ -73,6 +73,6 @@ expect selected cube-0-4
         "$DEMO" script.txt --out out --video run.mp4 >log 2>&1 || fail "the run failed: $(tail -5 log)"
         ! grep -q "frames/s" log || fail "a progress line went to a file"
         echo "ok: progress on a terminal, none in a file" ;;
-    *) fail "unknown case $case_name" ;;
+    *) . "$here/input_cases.sh" || fail "cannot read $here/input_cases.sh" ;;   # what the demo reads
 esac
 exit 0

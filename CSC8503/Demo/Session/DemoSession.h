@@ -42,6 +42,9 @@ namespace NCL::CSC8503 {
 
     // SIGINT or SIGTERM when one has asked the run to stop (InstallDemoSignalHandlers), else 0.
     int PendingStopSignal();
+    // Exit 130 or 143 with "stopped by SIG... before the first frame" when a stop is pending, else
+    // nothing: Start asks between its steps, so a signal during a long load stops it there.
+    std::optional<ExitCode> StoppedBeforeFirstFrame();
 
     // Everything a run holds once it has started: set up by Start, advanced frame by frame.
     class DemoSession {

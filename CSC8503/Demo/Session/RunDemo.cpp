@@ -18,6 +18,15 @@ namespace {
 
 int NCL::CSC8503::PendingStopSignal() { return stopSignal; }
 
+std::optional<ExitCode> NCL::CSC8503::StoppedBeforeFirstFrame() {
+    const int sig = stopSignal;
+    if (sig == 0) {
+        return std::nullopt;
+    }
+    SayError("stopped by SIG%s before the first frame; nothing was written\n", sig == SIGINT ? "INT" : "TERM");
+    return sig == SIGINT ? ExitCode::Interrupted : ExitCode::Terminated;
+}
+
 ExitCode NCL::CSC8503::RunDemo(const DemoOptions& options) {
     std::fflush(stdout);
     std::clearerr(stdout);
@@ -47,6 +56,9 @@ void NCL::CSC8503::InstallDemoSignalHandlers() {
     struct sigaction stop {};
     stop.sa_handler = OnStopSignal;
     sigemptyset(&stop.sa_mask);
+    // SA_RESTART: the libraries below (Mesa, FFmpeg, stdio) are not all written for EINTR. Nothing
+    // the run reads can block (ReadInputFile opens O_NONBLOCK, regular files only), and the flag
+    // is looked at between the setup's steps (StoppedBeforeFirstFrame) and before every frame.
     stop.sa_flags = SA_RESTART;
     ::sigaction(SIGINT, &stop, nullptr);
     ::sigaction(SIGTERM, &stop, nullptr);

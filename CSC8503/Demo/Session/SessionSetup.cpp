@@ -39,11 +39,14 @@ std::optional<ExitCode> DemoSession::Start() {
         }
         return Fail(ExitCode::BadUsage, parsed.ErrorText());
     }
+    if (const auto stopped = StoppedBeforeFirstFrame()) {
+        return stopped;
+    }
     writers.Record().SetScript(scriptPath, parsed.script.source);
     writers.Record().timestamp = UtcTimestamp();
     const std::vector<RunOutput> runOutputs = writers.Planned();
     if (const std::string plan = CheckScriptPlan(parsed.script, runOutputs); !plan.empty()) {
-        std::fprintf(stderr, "%s", plan.c_str());
+        SayError("%s", plan.c_str());
         return ExitCode::BadUsage;
     }
     if (!options.dumpScene.empty()) {
@@ -58,6 +61,9 @@ std::optional<ExitCode> DemoSession::Start() {
     }
     if (const auto code = LoadDemoScene(options, assets, scene)) {
         return code;   // before any output: a bad scene writes nothing
+    }
+    if (const auto stopped = StoppedBeforeFirstFrame()) {
+        return stopped;
     }
     width = parsed.script.windowWidth;
     height = parsed.script.windowHeight;
@@ -78,7 +84,7 @@ std::optional<ExitCode> DemoSession::Start() {
     }
     out->RemoveStaleTemporaries();
     if (const std::string plan = CheckFolderPlan(script, *out, runOutputs); !plan.empty()) {
-        std::fprintf(stderr, "%s", plan.c_str());
+        SayError("%s", plan.c_str());
         return ExitCode::IOFailure;
     }
     if (!options.dumpScene.empty() && !dumpTarget.inOutFolder) {
@@ -122,6 +128,9 @@ std::optional<ExitCode> DemoSession::Start() {
     renderOptions.floorLayer = GameLayer::Floor;
     if (Status s = GameTechRenderer::Create(*context, renderOptions, renderer); !s) {
         return Fail(ExitCode::BadEnvironment, FramebufferAdvice(s.Message(), width, height, renderOptions.samples));
+    }
+    if (const auto stopped = StoppedBeforeFirstFrame()) {
+        return stopped;   // after the GL context, the slowest step; Abandon removes a new --out
     }
     game = std::make_unique<TutorialGame>(scene);
     if (!game->MissingAssets().empty()) {
