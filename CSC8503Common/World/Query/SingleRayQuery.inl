@@ -58,14 +58,14 @@ bool Visit(const WorldBVHDetail::QueryData& d, const Ray& r, float& tmax, VisitF
             return s.shape.kind != PlainShape::None && visit(s, t);
         };
     };
-    auto pre = [](const WorldBVHDetail::SlotShape* slots) {
-        return [slots](uint32_t first, uint32_t count) {
+    auto pre = [prefetch = d.prefetchShapes](const WorldBVHDetail::SlotShape* slots) {
+        return [slots, prefetch](uint32_t first, uint32_t count) {
 #if NCL_BVH_SSE2
-            for (uint32_t i = 0; i < count; ++i) {
+            for (uint32_t i = 0; prefetch && i < count; ++i) {
                 _mm_prefetch(reinterpret_cast<const char*>(&slots[first + i]), _MM_HINT_T0);
             }
 #else
-            (void)slots, (void)first, (void)count;
+            (void)slots, (void)first, (void)count, (void)prefetch;
 #endif
         };
     };

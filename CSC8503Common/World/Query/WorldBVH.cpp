@@ -370,8 +370,9 @@ void WorldBVH::Update(std::span<const std::unique_ptr<GameObject>> objects) {
 }
 
 void WorldBVH::PublishQueryData() {
-    queryData = {&mainTree, mainShapes.data(), &deltaTree, deltaShapes.data(), always};
     mainBytes = mainTree.MemoryBytes() + mainShapes.size() * sizeof(SlotShape);
+    queryData = {&mainTree, mainShapes.data(), &deltaTree, deltaShapes.data(), always,
+                 mainBytes > WorldBVHDetail::PrefetchShapesBytes};
 }
 
 void WorldBVH::RefreshFilters(GameObject& o) {

@@ -48,7 +48,13 @@ namespace NCL::CSC8503 {
             const BVH8* deltaTree;
             const SlotShape* deltaShapes;
             std::span<GameObject* const> always;
+            // Whether a walk starts loading a leaf block's shape records as soon as the ray passes
+            // the block's box in its parent: true once the main tree and its records pass
+            // PrefetchShapesBytes, below which they stay in the core's own caches and the early
+            // loads cost more than they save.
+            bool prefetchShapes = false;
         };
+        inline constexpr size_t PrefetchShapesBytes = size_t{2} << 20;
     }
 
     // Where an object lives (its Tracking entry, by the object's world handle, as Jolt's broad
