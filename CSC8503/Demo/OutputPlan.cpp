@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <map>
+#include <set>
 #include <string_view>
 
 using namespace NCL::CSC8503;
@@ -36,6 +37,42 @@ namespace {
     }
 }
 
+std::vector<std::string> NCL::CSC8503::FailurePictures(const std::string& stem) {
+    return {stem + ".actual.png", stem + ".expected.png", stem + ".diff.png"};
+}
+
+std::map<int, std::string> NCL::CSC8503::FailurePictureStems(const Script& script,
+                                                             const std::vector<RunOutput>& runOutputs) {
+    std::set<std::string> written;   // every other file of the run
+    for (const RunOutput& r : runOutputs) written.insert(r.name);
+    for (const ScriptCommand& c : script.commands) {
+        if (const OutputOf o = Output(c); o.file) written.insert(*o.file);
+    }
+    std::map<int, std::string> stems;
+    std::set<std::string> taken;
+    for (const ScriptCommand& c : script.commands) {
+        const auto* expect = std::get_if<Commands::ExpectImage>(&c);
+        if (!expect) continue;
+        // At most 242 bytes, so that "<stem>.expected.png" fits NAME_MAX (255); cut between characters.
+        std::string base = fs::path(expect->golden).stem().string();
+        if (base.size() > 242) {
+            std::size_t cut = 242;
+            while (cut > 0 && (static_cast<unsigned char>(base[cut]) & 0xC0) == 0x80) --cut;
+            base.resize(cut);
+        }
+        std::string stem = base;
+        for (int n = 2; taken.count(stem) != 0; ++n) {
+            stem = base + "-" + std::to_string(n);
+            for (const std::string& name : FailurePictures(stem)) {
+                if (written.count(name) != 0) taken.insert(stem);   // try the next number
+            }
+        }
+        taken.insert(stem);
+        stems.emplace(PlaceOf(c).line, stem);
+    }
+    return stems;
+}
+
 std::string NCL::CSC8503::CheckScriptPlan(const Script& script, const std::vector<RunOutput>& runOutputs) {
     std::string problems;
     for (const ScriptCommand& c : script.commands) {
@@ -61,10 +98,16 @@ std::string NCL::CSC8503::CheckScriptPlan(const Script& script, const std::vecto
     for (const RunOutput& r : runOutputs) {
         planned.push_back({r.name, r.option + ": name '" + r.name + "' ", r.option});
     }
+    const std::map<int, std::string> stems = FailurePictureStems(script, runOutputs);
     for (const ScriptCommand& c : script.commands) {
+        const std::string line = std::to_string(PlaceOf(c).line);
         if (const OutputOf o = Output(c); o.file) {
-            planned.push_back({*o.file, Place(script, c) + ": " + o.what + " name '" + *o.file + "' ",
-                               "line " + std::to_string(PlaceOf(c).line)});
+            planned.push_back({*o.file, Place(script, c) + ": " + o.what + " name '" + *o.file + "' ", "line " + line});
+        } else if (std::holds_alternative<Commands::ExpectImage>(c)) {
+            for (const std::string& name : FailurePictures(stems.at(PlaceOf(c).line))) {
+                planned.push_back({name, Place(script, c) + ": expect image's failure picture '" + name + "' ",
+                                   "line " + line + " (a failure picture of expect image)"});
+            }
         }
     }
     std::map<std::string, const Planned*> files;    // name -> what writes it
@@ -159,11 +202,19 @@ std::string NCL::CSC8503::CheckFolderPlan(const Script& script, const Rendering:
     if (const std::string why = folder.CheckName(EventLogName); !why.empty()) {
         problems += folder.Display(EventLogName) + ": the event log " + why + "\n";
     }
+    const std::map<int, std::string> stems = FailurePictureStems(script, runOutputs);
     for (const ScriptCommand& c : script.commands) {
         const OutputOf o = Output(c);
-        if (!o.file) continue;
-        if (const std::string why = folder.CheckName(*o.file); !why.empty()) {
-            problems += Place(script, c) + ": " + o.what + " name '" + *o.file + "' " + why + "\n";
+        if (o.file) {
+            if (const std::string why = folder.CheckName(*o.file); !why.empty()) {
+                problems += Place(script, c) + ": " + o.what + " name '" + *o.file + "' " + why + "\n";
+            }
+        } else if (std::holds_alternative<Commands::ExpectImage>(c)) {
+            for (const std::string& name : FailurePictures(stems.at(PlaceOf(c).line))) {
+                if (const std::string why = folder.CheckName(name); !why.empty()) {
+                    problems += Place(script, c) + ": expect image's failure picture '" + name + "' " + why + "\n";
+                }
+            }
         }
     }
     return problems;

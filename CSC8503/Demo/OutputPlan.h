@@ -5,6 +5,7 @@
 #include "ScriptParser.h"
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,9 +19,17 @@ namespace NCL::CSC8503 {
         std::string option;  // "--report", "--junit", "--video"
     };
 
+    // The files a failing `expect image` line writes into --out: <stem>.actual.png,
+    // <stem>.expected.png and (same size only) <stem>.diff.png.
+    std::vector<std::string> FailurePictures(const std::string& stem);
+    // Each `expect image` line's stem, by line: the golden's file name without .png (its first 242
+    // bytes, so every picture's name fits NAME_MAX); a line whose
+    // stem an earlier line has gets <stem>-2, -3, ... (the first whose pictures nothing else writes).
+    std::map<int, std::string> FailurePictureStems(const Script& script, const std::vector<RunOutput>& runOutputs = {});
+
     // The script alone (exit 2): a name used as both a file and a folder, a folder component equal
     // to the event log's or the lock file's name, a click outside the window's pixels; the run's
-    // own outputs take part. Every problem, one "file:line:column: ..." line each; "" when sound.
+    // own outputs and the failure pictures of `expect image` take part. Every problem, one "file:line:column: ..." line each; "" when sound.
     std::string CheckScriptPlan(const Script& script, const std::vector<RunOutput>& runOutputs = {});
 
     struct SceneDumpTarget {

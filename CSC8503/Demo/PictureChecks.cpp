@@ -17,8 +17,8 @@ namespace {
 }
 
 PictureCheck NCL::CSC8503::CheckImageExpectation(const Commands::ExpectImage& expect, const std::string& scriptFile,
-                                                 const Image& frame, const std::string& glRenderer,
-                                                 bool updateGoldens) {
+                                                 const std::string& pictureStem, const Image& frame,
+                                                 const std::string& glRenderer, bool updateGoldens) {
     PictureCheck r;
     const fs::path golden = (fs::path(scriptFile).parent_path() / expect.golden).lexically_normal();
     if (updateGoldens) {
@@ -35,7 +35,7 @@ PictureCheck NCL::CSC8503::CheckImageExpectation(const Commands::ExpectImage& ex
     const GoldenCompare::Tolerance tolerance =
         expect.tolerance ? GoldenCompare::Tolerance{*expect.tolerance, GoldenCompare::SameDriver.channelTolerance}
                          : GoldenCompare::ToleranceFor(glRenderer);
-    const std::string stem = fs::path(expect.golden).stem().string();
+    const std::string& stem = pictureStem;
     Image expected;
     if (Status s = ReadImage(golden, expected); !s) {
         r.why = s.Message() + " (--update-goldens writes it)";

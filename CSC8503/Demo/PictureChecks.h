@@ -16,7 +16,8 @@ namespace NCL::CSC8503 {
         std::string why;     // what was found (on failure) or done ("updated golden ...")
         std::string error;   // non-empty: the golden could not be written (--update-goldens), exit 4
         // To write into --out on failure, by name: <stem>.actual.png, <stem>.expected.png and
-        // (same size only) <stem>.diff.png, <stem> the golden's file name without .png.
+        // (same size only) <stem>.diff.png, <stem> the one the output plan gave the line
+        // (FailurePictureStems, OutputPlan.h).
         std::vector<std::pair<std::string, Rendering::Image>> pictures;
     };
 
@@ -25,8 +26,8 @@ namespace NCL::CSC8503 {
     // one, the driver's (GoldenCompare::ToleranceFor(glRenderer)). With `updateGoldens` the frame
     // is written as the golden instead (compressed as goldens are) and the check passes.
     PictureCheck CheckImageExpectation(const Commands::ExpectImage& expect, const std::string& scriptFile,
-                                       const Rendering::Image& frame, const std::string& glRenderer,
-                                       bool updateGoldens);
+                                       const std::string& pictureStem, const Rendering::Image& frame,
+                                       const std::string& glRenderer, bool updateGoldens);
 
     // The object whose world ID the pick map shows at (expect.x, expect.y), by name; "none" is
     // the background.

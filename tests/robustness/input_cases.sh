@@ -95,6 +95,35 @@ print(json.dumps({'objects': [{'name': 'o%d' % i, 'volume': {'type': 'Sphere', '
         run 2 "duplicate name '\\x1b]0;pwned\\x07\\x1b[2J'" script.txt --out out --scene e.json
         ! grep -q $'\033' log || fail "an escape byte reached the terminal"
         no_output ;;
+    FailurePicturesPlanned)
+        # expect image's failure pictures are planned with every other output: a screenshot of the
+        # same name is refused before the first frame; two goldens named alike get distinct names.
+        run_script 2 "script.txt:3:1: expect image's failure picture 'g.actual.png' is also written by line 2" \
+            $'wait 1\nscreenshot g.actual.png\nexpect image sub/g.png\n'; no_output
+        # Two 32x32 goldens against a 64x64 frame: each fails with an actual and an expected picture.
+        mkdir a b && OUT=goldens run_script 0 "updated golden" $'window 32 32\nwait 1\nexpect image a/g.png\nexpect image b/g.png\n' --update-goldens
+        run_script 1 "wrote out/g-2.actual.png" $'wait 1\nexpect image a/g.png\nexpect image b/g.png\n' --report
+        [ -f out/g.actual.png ] && [ -f out/g-2.actual.png ] || fail "the two failures do not have a picture each"
+        grep -qF 'g.actual.png' out/report.html && grep -qF 'g-2.actual.png' out/report.html || fail "the report does not show both"
+        only_outputs out ;;
+    InputSmallOnes)
+        printf '%s' "$shot" >script.txt
+        # The place of a number beyond float range is the parser's, not the first same text.
+        printf '{"objects": [\n{"name": "1e999", "volume": null,\n "position": [1e999, 0, 0]}]}\n' >s.json
+        run 2 "s.json:3:15: number '1e999' is not a finite number (beyond float range)" script.txt --out out --scene s.json; no_output
+        run 2 "--scene: the scene file name is empty" script.txt --out out --scene ""; no_output
+        for v in 'nan nan nan' 'abc def ghi'; do
+            printf 'v 0 0 0\nv %s\nv 0 1 0\nf 1 2 3\n' "$v" >m.obj
+            printf '{"objects": [{"name": "m", "volume": {"type": "Mesh", "obj": "m.obj"}}]}\n' >m.json
+            run 2 "m.json: /objects/0/volume/obj: $WORK/m.obj:2: vertex x '${v%% *}' is not a finite number" script.txt --out out --scene m.json
+            no_output
+        done
+        # A 255-byte golden name is written by --update-goldens (its temporary name is short).
+        name=$(printf 'g%.0s' $(seq 1 251)).png
+        run_script 0 "updated golden $name" "wait 1
+expect image $name
+" --update-goldens
+        [ -f "$name" ] || fail "the golden was not written" ;;
     *) fail "unknown case $case_name" ;;
 esac
 exit 0

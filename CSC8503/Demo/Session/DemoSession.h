@@ -98,6 +98,7 @@ namespace NCL::CSC8503 {
         std::unique_ptr<Rendering::OutputFolder> out;
         std::unique_ptr<Rendering::OutputFolder> dumpFolder;  // the --dump-scene folder when it is not --out
         SceneDumpTarget dumpTarget;
+        std::map<int, std::string> pictureStems;   // expect image's failure pictures, by line
         bool createdOut = false;
         std::unique_ptr<ScriptRunner> runner;
         std::unique_ptr<Rendering::HeadlessContext> context;

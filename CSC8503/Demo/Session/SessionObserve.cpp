@@ -72,7 +72,8 @@ std::optional<ExitCode> DemoSession::CheckPicture(const Expect& expect, const In
     if constexpr (pick) {
         r = CheckPickExpectation(expect, image, game->GetWorld());
     } else {
-        r = CheckImageExpectation(expect, script.fileName, image, context->Info().renderer, options.updateGoldens);
+        r = CheckImageExpectation(expect, script.fileName, pictureStems.at(expect.line), image, context->Info().renderer,
+                                  options.updateGoldens);
     }
     if (!r.error.empty()) {
         return Fail(ExitCode::IOFailure, Place(script, expect) + ": " + r.error);

@@ -49,6 +49,7 @@ std::optional<ExitCode> DemoSession::Start() {
         SayError("%s", plan.c_str());
         return ExitCode::BadUsage;
     }
+    pictureStems = FailurePictureStems(parsed.script, runOutputs);
     if (!options.dumpScene.empty()) {
         if (const std::string why = ResolveSceneDump(options.dumpScene, options.outDir, parsed.script, dumpTarget, runOutputs);
             !why.empty()) {
