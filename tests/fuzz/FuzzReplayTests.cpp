@@ -29,11 +29,12 @@ namespace FuzzReplayTests {
         const char* target;   // script, image, json, obj, scene
         int files;            // how many inputs it holds: a file added or removed updates this
     };
-    // Every folder the fuzzers and the replay use. regressions/ has only image crashes so far;
-    // adding regressions/<target>/ means a row here.
+    // Every folder the fuzzers and the replay use. regressions/ holds image crashes and scenes nested
+    // 100,000 deep (once a stack overflow); adding regressions/<target>/ means a row here.
     constexpr Folder kFolders[] = {
         {"corpus", "script", 5},      {"corpus", "image", 8}, {"corpus", "json", 5},
-        {"corpus", "obj", 6},         {"corpus", "scene", 7},  {"regressions", "image", 2},
+        {"corpus", "obj", 7},         {"corpus", "scene", 8},  {"regressions", "image", 2},
+        {"regressions", "scene", 3},
     };
 
     Target TargetNamed(const std::string& name) {

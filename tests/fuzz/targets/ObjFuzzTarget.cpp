@@ -10,7 +10,7 @@ int NCL::Fuzz::ObjTarget(const std::uint8_t* data, std::size_t size) {
     std::string error;
     const std::string text(reinterpret_cast<const char*>(data), size);
     if (!LoadOBJFromText(text, "fuzz.obj", mesh, error)) {
-        if (mesh || error.rfind("fuzz.obj: ", 0) != 0) {
+        if (mesh || error.rfind("fuzz.obj:", 0) != 0) {   // "fuzz.obj: ..." or "fuzz.obj:LINE: ..."
             return Fail("a failed OBJ load left a mesh or did not name the file");
         }
         return 0;
