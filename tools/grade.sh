@@ -63,12 +63,13 @@ log="$build/grade-build.log"
 cached_sanitize="$(sed -n 's/^NCL_GRADE_SANITIZE:BOOL=//p' "$build/CMakeCache.txt" 2>/dev/null)"
 if [ ! -f "$build/build.ninja" ] || [ "$cached_sanitize" != "$sanitize" ]; then
     (cd "$root" && cmake --preset exercise -B "$build" -DNCL_EXERCISE_DIR="$dir" -DNCL_GRADE_SANITIZE="$sanitize") \
-        > "$log" 2>&1 || { echo "grade.sh: configuring the exercise build failed (see $log):" >&2; tail -20 "$log" >&2; exit 4; }
+        > "$build/grade-configure.log" 2>&1 || { echo "grade.sh: configuring the exercise build failed" \
+        "(see $build/grade-configure.log):" >&2; tail -20 "$build/grade-configure.log" >&2; exit 4; }
 fi
 targets=(csc8503-grade)
 [ "$pictures" = 1 ] && targets+=(csc8503-demo)
 started=$(date +%s.%N)
-if ! cmake --build "$build" --target "${targets[@]}" >> "$log" 2>&1; then
+if ! cmake --build "$build" --target "${targets[@]}" > "$log" 2>&1; then
     # The compiler's first error, preferring one in the student's files.
     first="$(grep -m1 -E "^$dir/[^:]+:[0-9]+(:[0-9]+)?: (fatal )?error:" "$log")"
     if [ -n "$first" ]; then

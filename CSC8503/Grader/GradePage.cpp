@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace NCL::CSC8503::Grader {
     bool ClickPair::Differs() const {
@@ -59,7 +60,7 @@ namespace NCL::CSC8503::Grader {
 header,section{max-width:1240px;margin:0 auto;padding:12px 16px}h1{font-size:22px;margin:8px 0}h2{font-size:18px;margin:18px 0 8px}
 table{border-collapse:collapse;width:100%;background:#fff}th,td{border-bottom:1px solid var(--line);padding:4px 8px;text-align:left;vertical-align:top}
 th{background:#f1f3f4}.wide{overflow-x:auto}.num{text-align:right;font-variant-numeric:tabular-nums}
-.pass{color:var(--ok)}.fail{color:var(--bad)}tr.fail{background:#fdecea}code,pre{font:13px/1.4 ui-monospace,monospace}
+.pass{color:var(--ok)}.fail{color:var(--bad)}tr.bad{background:#fdecea}code,pre{font:13px/1.4 ui-monospace,monospace}
 pre{white-space:pre-wrap;margin:4px 0;background:#fff;border:1px solid var(--line);border-radius:4px;padding:6px}
 .kind{font-size:12px;color:var(--soft);text-transform:uppercase;letter-spacing:.04em}.about{color:var(--soft)}
 dl.case{display:grid;grid-template-columns:max-content 1fr;gap:2px 12px;margin:6px 0}dl.case dt{color:var(--soft)}dl.case dd{margin:0;font:13px/1.4 ui-monospace,monospace;white-space:pre-wrap}
@@ -69,7 +70,7 @@ figure img{display:block;width:100%;height:auto}figcaption{font-size:13px;color:
 .click{position:absolute;width:14px;height:14px;margin:-7px 0 0 -7px;border:2px solid #ff0;border-radius:50%;box-shadow:0 0 0 2px #000}
 .mark{position:absolute;width:30px;height:30px;margin:-15px 0 0 -15px;border:3px solid;border-radius:50%}
 .mark.student{border-color:#ff1744;box-shadow:0 0 0 2px #fff}.mark.reference{border-color:#00e676;box-shadow:0 0 0 2px #000}
-.mark b{position:absolute;left:32px;top:2px;white-space:nowrap;font:bold 12px system-ui;background:#000c;color:#fff;padding:1px 4px;border-radius:3px}
+.mark.student b{top:22px}.mark b{position:absolute;left:32px;top:-14px;white-space:nowrap;font:bold 12px system-ui;background:#000c;color:#fff;padding:1px 4px;border-radius:3px}
 @media (max-width:700px){.pair{grid-template-columns:1fr}}
 )";
 
@@ -99,7 +100,7 @@ figure img{display:block;width:100%;height:auto}figcaption{font-size:13px;color:
             h += "<div class=\"wide\"><table><thead><tr><th>check</th><th>result</th><th>what went wrong</th></tr></thead><tbody>";
             for (const CheckResult& c : s.checks) {
                 const bool ok = c.status == CheckStatus::Passed;
-                h += std::string("<tr class=\"check ") + (ok ? "pass" : "fail") + "\" id=\"check-" + Esc(s.def->id) + "-" +
+                h += std::string("<tr class=\"check ") + (ok ? "ok" : "bad") + "\" id=\"check-" + Esc(s.def->id) + "-" +
                      Esc(c.id) + "\"><td>" + Esc(c.title) + "</td><td class=\"" + (ok ? "pass" : "fail") + "\">" +
                      CheckStatusName(c.status) + "</td><td>";
                 if (!ok) CaseList(h, c);
@@ -147,7 +148,15 @@ figure img{display:block;width:100%;height:auto}figcaption{font-size:13px;color:
                  "\">your demo's report</a>, <a href=\"" + Url(p.referenceFolder + "/report.html") +
                  "\">the reference's</a>.</p>";
             if (!p.problem.empty()) h += "<p class=\"fail\">" + Esc(p.problem) + "</p>";
+            std::vector<const ClickPair*> order;  // the clicks that differ first
             for (const ClickPair& c : p.clicks) {
+                if (c.Differs()) order.push_back(&c);
+            }
+            for (const ClickPair& c : p.clicks) {
+                if (!c.Differs()) order.push_back(&c);
+            }
+            for (const ClickPair* cp : order) {
+                const ClickPair& c = *cp;
                 h += std::string("<div class=\"click-pair") + (c.Differs() ? " differs" : "") + "\"><h3>Click at (" +
                      N(c.x) + ", " + N(c.y) + "), script line " + std::to_string(c.line) + ": " +
                      (c.Differs() ? "<span class=\"fail\">your selection differs</span>" : "<span class=\"pass\">the same</span>") +
@@ -177,7 +186,7 @@ figure img{display:block;width:100%;height:auto}figcaption{font-size:13px;color:
              "<th>functions</th><th class=\"num\">checks</th><th>verdict</th></tr></thead><tbody>";
         for (const SectionResult& s : g.sections) {
             const bool ok = s.AllPassed();
-            h += std::string("<tr class=\"section ") + (ok ? "pass" : "fail") + "\"><td><a href=\"#section-" + Esc(s.def->id) +
+            h += std::string("<tr class=\"section ") + (ok ? "ok" : "bad") + "\"><td><a href=\"#section-" + Esc(s.def->id) +
                  "\">" + Esc(s.def->title) + "</a></td><td>" + Esc(SectionKindName(s.def->kind)) + "</td><td><code>" +
                  Esc(s.def->functions) + "</code></td><td class=\"num\">" + std::to_string(s.Passed()) + "/" +
                  std::to_string(s.checks.size()) + "</td><td class=\"" + (ok ? "pass" : "fail") + "\">" +
@@ -192,8 +201,14 @@ figure img{display:block;width:100%;height:auto}figcaption{font-size:13px;color:
                       g.seconds);
         h += "</tbody></table></div><p class=\"about\">" + Esc(limits) + " Distances and points match within 0.001 "
              "units (0.01% beyond 10 units); a miss must leave the RayCollision exactly as it was.</p></section>";
+        // What needs the reader first: the failing sections, the pictures, then what passed.
+        for (const SectionResult& s : g.sections) {
+            if (!s.AllPassed()) SectionBlock(h, s);
+        }
         if (pictures) PictureBlock(h, *pictures);
-        for (const SectionResult& s : g.sections) SectionBlock(h, s);
+        for (const SectionResult& s : g.sections) {
+            if (s.AllPassed()) SectionBlock(h, s);
+        }
         h += "</body></html>\n";
         return h;
     }

@@ -2,8 +2,8 @@
 // grade.html: one self-contained page (CSS inline, no network; pictures by relative names) in the
 // demo report page's look, with links to the two demo runs' own report pages. Sections, each
 // with an id a browser test can look for:
-//   #summary     the verdict, the exit code, a row per section (tr.section.pass / .fail)
-//   #section-ID  one per section: what it covers, a row per check (tr.check.pass / .fail) and, for
+//   #summary     the verdict, the exit code, a row per section (tr.section.ok / .bad)
+//   #section-ID  one per section: what it covers, a row per check (tr.check.ok / .bad) and, for
 //                a failing check, its first failing case: cast, object, expected, got, note
 //   #pictures    the grader's clicks on the tutorial's scene: the student's demo beside the
 //                reference demo (figure.student / figure.reference), both rays drawn by the demo;
