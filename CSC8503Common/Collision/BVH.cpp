@@ -185,3 +185,86 @@ size_t BVH8::MemoryBytes() const {
     return nodes.capacity() * sizeof(Node) + leaves.capacity() * sizeof(Leaf) +
            leafParent.capacity() * sizeof(uint32_t) + leafDirty.capacity() + dirtyLeaves.capacity() * sizeof(uint32_t);
 }
+
+namespace {
+    // A plane of a quantised node as every traversal decodes it (the product is exact).
+    float DecodePlane(float origin, unsigned q, float scale) { return origin + static_cast<float>(q) * scale; }
+
+    // Quantises axis `a` of node n's non-empty lanes (`lanes`) into out; false when no power-of-two
+    // grid of 255 steps from the lanes' smallest min reaches their largest max.
+    bool QuantiseAxis(const BVH8::Node& n, unsigned lanes, int a, BVH8QuantisedNode& out) {
+        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+        for (unsigned i = 0; i < BVH8::NodeWidth; ++i) {
+            if (lanes & (1u << i)) {
+                lo = std::min(lo, n.bounds[a][i]);
+                hi = std::max(hi, n.bounds[a + 3][i]);
+            }
+        }
+        if (!(lo <= hi)) {  // no lane: nothing to hold
+            out.origin[a] = 0.0f;
+            out.scale[a] = 1.0f;
+            for (unsigned i = 0; i < BVH8::NodeWidth; ++i) {
+                out.q[a][i] = out.q[a + 3][i] = 0;
+            }
+            return true;
+        }
+        const double extent = static_cast<double>(hi) - static_cast<double>(lo);
+        int e = extent > 0.0 ? static_cast<int>(std::ceil(std::log2(extent / 255.0))) : -100;
+        e = std::max(e, -100);
+        for (; e <= 100; ++e) {
+            const float scale = std::ldexp(1.0f, e);
+            bool ok = true;
+            for (unsigned i = 0; i < BVH8::NodeWidth && ok; ++i) {
+                if (!(lanes & (1u << i))) {
+                    out.q[a][i] = 255;
+                    out.q[a + 3][i] = 0;
+                    continue;
+                }
+                const float mn = n.bounds[a][i], mx = n.bounds[a + 3][i];
+                double ql = std::floor((static_cast<double>(mn) - lo) / scale);
+                unsigned qlo = static_cast<unsigned>(std::clamp(ql, 0.0, 255.0));
+                while (qlo > 0 && DecodePlane(lo, qlo, scale) > mn) {
+                    --qlo;
+                }
+                double qh = std::ceil((static_cast<double>(mx) - lo) / scale);
+                unsigned qhi = static_cast<unsigned>(std::clamp(qh, 0.0, 255.0));
+                while (qhi < 255 && DecodePlane(lo, qhi, scale) < mx) {
+                    ++qhi;
+                }
+                ok = DecodePlane(lo, qlo, scale) <= mn && DecodePlane(lo, qhi, scale) >= mx;
+                out.q[a][i] = static_cast<uint8_t>(qlo);
+                out.q[a + 3][i] = static_cast<uint8_t>(qhi);
+            }
+            if (ok) {
+                out.origin[a] = lo;
+                out.scale[a] = scale;
+                return true;
+            }
+        }
+        return false;
+    }
+}
+
+bool NCL::CSC8503::QuantiseNodes(const BVH8& bvh, std::vector<BVH8QuantisedNode>& out) {
+    out.resize(bvh.NodeCount());
+    const BVH8::Node* nodes = bvh.NodeData();
+    for (size_t k = 0; k < out.size(); ++k) {
+        const BVH8::Node& n = nodes[k];
+        BVH8QuantisedNode& q = out[k];
+        unsigned lanes = 0;
+        for (unsigned i = 0; i < BVH8::NodeWidth; ++i) {
+            q.child[i] = n.child[i];
+            const bool empty = !(n.bounds[0][i] <= n.bounds[3][i] && n.bounds[1][i] <= n.bounds[4][i] &&
+                                 n.bounds[2][i] <= n.bounds[5][i]);
+            lanes |= empty ? 0u : 1u << i;
+        }
+        q.lanes = static_cast<uint8_t>(lanes);
+        for (int a = 0; a < 3; ++a) {
+            if (!QuantiseAxis(n, lanes, a, q)) {
+                out.clear();
+                return false;
+            }
+        }
+    }
+    return true;
+}

@@ -191,6 +191,27 @@ namespace NCL::CSC8503 {
         float builtCost = 0.0f;
     };
 
+    // A BVH8 inner node in two cache lines instead of four: each child box quantised to 8 bits per
+    // plane on a power-of-two grid anchored at the node's own box (Ylitie, Karras and Laine,
+    // "Efficient Incoherent Ray Traversal on GPUs Through Compressed Wide BVHs", 2017). A plane
+    // decodes as origin + float(q) * scale in float, the product exact (so the same fused or not);
+    // every decoded box holds the box it stands for, so a walk over these nodes visits every child
+    // the full-precision walk would, and perhaps a few more. Node i stands for BVH8 node i, with
+    // the same child references (leaf blocks stay the BVH8's).
+    struct alignas(64) BVH8QuantisedNode {
+        float origin[3];
+        float scale[3];                        // powers of two
+        uint8_t q[6][BVH8::NodeWidth];         // rows as BVH8::Node::bounds: min x, y, z, max x, y, z
+        int32_t child[BVH8::NodeWidth];        // as BVH8::Node::child
+        uint8_t lanes = 0;                     // bit i: lane i has a non-empty box (the others never pass)
+    };
+    static_assert(sizeof(BVH8QuantisedNode) == 128, "two cache lines");
+
+    // Quantises every inner node of `bvh` into `out` (resized to its node count). False, with `out`
+    // empty, when some node's boxes span more than the grid reaches (coordinates beyond about
+    // 1e30): walk the BVH8's own nodes then.
+    bool QuantiseNodes(const BVH8& bvh, std::vector<BVH8QuantisedNode>& out);
+
     // ---- Traversal, inline so the callback inlines --------------------------------------------
 
     namespace BVHDetail {
@@ -263,8 +284,10 @@ namespace NCL::CSC8503 {
                 Store(tNear, tn);
                 return LessEqualMask(tn, tf);
             }
-            // The Lanes interface of BVHTraverse.inl: two four-lane tests per node.
+            // The Lanes interface of BVHTraverse.inl: two four-lane tests per node, full-precision
+            // nodes only.
             static constexpr bool VisitSetBits = false;
+            static constexpr bool QuantisedNodes = false;
             uint32_t TestNode(const BVH8::Node& n, float tmax, float* tNear) const {
                 uint32_t mask = 0;
                 for (uint32_t h = 0; h < BVH8::NodeWidth; h += 4) {

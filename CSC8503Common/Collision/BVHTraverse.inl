@@ -6,27 +6,30 @@
 //   explicit Lanes(const BVHRay&);
 //   uint32_t TestNode(const BVH8::Node&, float tmax, float tNear[8]) const;  // bit i: lane i passed
 //   uint32_t TestLeaf(const BVH8::Leaf&, float tmax, float tNear[4]) const;
+//   static constexpr bool QuantisedNodes;  // whether it also has TestNode(const BVH8QuantisedNode&, ...)
 // with the contract of BVHDetail::RayLanes::Test (entry distance in tNear, 32-byte aligned), and
 //   static constexpr bool VisitSetBits;
 // how the passed lanes are walked (in lane order either way): true, from set bit to set bit
 // (count trailing zeros); false, stepping through the lanes.
 
-// Starts loading a child (node or leaf block) into the cache.
-inline void BVH8PrefetchChild(const BVH8& bvh, int32_t ref) {
+// Starts loading a child (a node of `nodes`, or a leaf block of bvh) into the cache.
+template <class NodeT>
+inline void BVH8PrefetchChild(const BVH8& bvh, const NodeT* nodes, int32_t ref) {
 #if NCL_BVH_SSE2
-    const char* p = ref >= 0 ? reinterpret_cast<const char*>(bvh.NodeData() + static_cast<uint32_t>(ref))
+    const char* p = ref >= 0 ? reinterpret_cast<const char*>(nodes + static_cast<uint32_t>(ref))
                              : reinterpret_cast<const char*>(bvh.LeafData() + ((~static_cast<uint32_t>(ref)) >> 3));
     _mm_prefetch(p, _MM_HINT_T0);
     _mm_prefetch(p + 64, _MM_HINT_T0);
     if (ref >= 0) {
-        for (size_t line = 2; line * 64 < sizeof(BVH8::Node); ++line) {
+        for (size_t line = 2; line * 64 < sizeof(NodeT); ++line) {
             _mm_prefetch(p + 64 * line, _MM_HINT_T0);
         }
     }
 #else
-    (void)bvh, (void)ref;
+    (void)bvh, (void)nodes, (void)ref;
 #endif
 }
+inline void BVH8PrefetchChild(const BVH8& bvh, int32_t ref) { (BVH8PrefetchChild)(bvh, bvh.NodeData(), ref); }
 
 // Inserts e into list[0..count) kept in descending t (the nearest last, popped first); every
 // traversal here orders a node's passed children so.
@@ -39,10 +42,11 @@ inline void InsertDescending(BVH8::StackEntry* list, int& count, const BVH8::Sta
     list[j] = e;
 }
 
-// BVH8::Traverse's contract (BVH.h); counters may be null unless Count.
-template <class Lanes, bool Count, class Fn, class Pre>
-bool TraverseBVH8(const BVH8& bvh, const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre,
-                  BVH8::TraversalCounters* counters) {
+// BVH8::Traverse's contract (BVH.h) over `nodes`, bvh's own or their quantised copy (node i for
+// node i); counters may be null unless Count.
+template <class Lanes, bool Count, class NodeT, class Fn, class Pre>
+bool TraverseNodes(const BVH8& bvh, const NodeT* const nodes, const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre,
+                   BVH8::TraversalCounters* counters) {
     if (bvh.IsEmpty()) {
         return false;
     }
@@ -51,13 +55,12 @@ bool TraverseBVH8(const BVH8& bvh, const BVHRay& ray, float& tmax, Fn&& fn, Pre&
     Entry stack[BVH8::StackSize];
     int sp = 0;
     const Lanes lanes(ray);
-    const BVH8::Node* const nodes = bvh.NodeData();
     const BVH8::Leaf* const leaves = bvh.LeafData();
     alignas(32) float tn[Width];
     int32_t ref = 0;
     for (;;) {
         if (ref >= 0) {
-            const BVH8::Node& node = nodes[static_cast<uint32_t>(ref)];
+            const NodeT& node = nodes[static_cast<uint32_t>(ref)];
             if constexpr (Count) {
                 ++counters->nodes;
             }
@@ -69,7 +72,7 @@ bool TraverseBVH8(const BVH8& bvh, const BVHRay& ray, float& tmax, Fn&& fn, Pre&
                 int count = 0;
                 auto lane = [&](uint32_t i) {
                     const int32_t child = node.child[i];
-                    (BVH8PrefetchChild)(bvh, child);  // parenthesised: no ADL, this namespace's copy
+                    (BVH8PrefetchChild)(bvh, nodes, child);  // parenthesised: no ADL, this namespace's copy
                     if (child < 0) {
                         const uint32_t code = ~static_cast<uint32_t>(child);
                         pre((code >> 3) * 4, code & 7u);
@@ -137,4 +140,11 @@ bool TraverseBVH8(const BVH8& bvh, const BVHRay& ray, float& tmax, Fn&& fn, Pre&
             }
         }
     }
+}
+
+// BVH8::Traverse's contract over bvh's own nodes.
+template <class Lanes, bool Count, class Fn, class Pre>
+bool TraverseBVH8(const BVH8& bvh, const BVHRay& ray, float& tmax, Fn&& fn, Pre&& pre,
+                  BVH8::TraversalCounters* counters) {
+    return (TraverseNodes<Lanes, Count>)(bvh, bvh.NodeData(), ray, tmax, fn, pre, counters);
 }

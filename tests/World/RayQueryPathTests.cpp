@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 
 namespace RayQueryPathTests {
     using namespace WorldRaycastPropertySupport;
@@ -61,14 +63,65 @@ namespace RayQueryPathTests {
         }
     }
 
-    TEST(RayQueryPath, EveryPathGivesTheBaselinesAnswersBitForBit) {
-        const RestorePath restore;
+    // The paths available here, the baseline first.
+    std::vector<RayQueryPath> AvailablePaths() {
         std::vector<RayQueryPath> paths;
         for (RayQueryPath p : AllPaths) {
             if (RayQueryPathAvailable(p)) {
                 paths.push_back(p);
             }
         }
+        return paths;
+    }
+
+    // Case c on every path: brute force's closest hit and hit count, and the first path's answers
+    // (closest, all, and with sameAny any) bit for bit on the others; without sameAny an any hit
+    // need only be one of the path's own hits, bit for bit (walks that visit children in another
+    // order may find another first). hits counts the cases with a closest hit.
+    void ExpectEveryPathAgrees(RandomWorld& w, const Case& c, const std::vector<RayQueryPath>& paths, int& hits,
+                               bool sameAny = true) {
+        RayCollision baseClosest, baseAny;
+        std::vector<RayCollision> baseAll;
+        bool baseFound = false, baseAnyFound = false;
+        for (size_t k = 0; k < paths.size(); ++k) {
+            ASSERT_TRUE(SetRayQueryPath(paths[k]));
+            RayCollision closest, any;
+            std::vector<RayCollision> all;
+            const bool found = w.world.RaycastClosest(c.ray, closest, c.settings);
+            const bool anyFound = w.world.RaycastAny(c.ray, any, c.settings);
+            w.world.RaycastAll(c.ray, all, c.settings);
+            const char* name = RayQueryPathName(paths[k]);
+            ASSERT_EQ(found, !c.expected.empty()) << name << ": " << c.Describe();
+            if (found) {
+                ASSERT_TRUE(SameHit(closest, c.expected.front())) << name << ": " << c.Describe();
+            }
+            ASSERT_EQ(all.size(), c.expected.size()) << name << ": " << c.Describe();
+            if (k == 0) {
+                baseFound = found, baseAnyFound = anyFound;
+                baseClosest = closest, baseAny = any, baseAll = all;
+                hits += found;
+                continue;
+            }
+            ASSERT_EQ(found, baseFound) << name;
+            ASSERT_EQ(anyFound, baseAnyFound) << name;
+            if (found) {
+                ASSERT_TRUE(SameBits(closest, baseClosest)) << name << ": " << c.Describe();
+            }
+            if (anyFound && sameAny) {
+                ASSERT_TRUE(SameBits(any, baseAny)) << name << " (any hit): " << c.Describe();
+            } else if (anyFound) {
+                ASSERT_TRUE(std::any_of(all.begin(), all.end(), [&](const RayCollision& h) { return SameBits(any, h); }))
+                    << name << " (any hit): " << c.Describe();
+            }
+            for (size_t h = 0; h < all.size(); ++h) {
+                ASSERT_TRUE(SameBits(all[h], baseAll[h])) << name << " (all hits, #" << h << "): " << c.Describe();
+            }
+        }
+    }
+
+    TEST(RayQueryPath, EveryPathGivesTheBaselinesAnswersBitForBit) {
+        const RestorePath restore;
+        const std::vector<RayQueryPath> paths = AvailablePaths();
         RecordProperty("paths", static_cast<int>(paths.size()));
         int hits = 0;
         for (unsigned seed : {7001u, 7002u, 7003u}) {
@@ -76,45 +129,29 @@ namespace RayQueryPathTests {
             std::mt19937 rng(seed);
             AddDeltaObjects(w, 40, rng);
             for (int i = 0; i < 700; ++i) {
-                const Case c = RandomCase(w, rng);
-                RayCollision baseClosest, baseAny;
-                std::vector<RayCollision> baseAll;
-                bool baseFound = false, baseAnyFound = false;
-                for (size_t k = 0; k < paths.size(); ++k) {
-                    ASSERT_TRUE(SetRayQueryPath(paths[k]));
-                    RayCollision closest, any;
-                    std::vector<RayCollision> all;
-                    const bool found = w.world.RaycastClosest(c.ray, closest, c.settings);
-                    const bool anyFound = w.world.RaycastAny(c.ray, any, c.settings);
-                    w.world.RaycastAll(c.ray, all, c.settings);
-                    const char* name = RayQueryPathName(paths[k]);
-                    ASSERT_EQ(found, !c.expected.empty()) << name << ": " << c.Describe();
-                    if (found) {
-                        ASSERT_TRUE(SameHit(closest, c.expected.front())) << name << ": " << c.Describe();
-                    }
-                    ASSERT_EQ(all.size(), c.expected.size()) << name << ": " << c.Describe();
-                    if (k == 0) {
-                        baseFound = found, baseAnyFound = anyFound;
-                        baseClosest = closest, baseAny = any, baseAll = all;
-                        hits += found;
-                        continue;
-                    }
-                    ASSERT_EQ(found, baseFound) << name;
-                    ASSERT_EQ(anyFound, baseAnyFound) << name;
-                    if (found) {
-                        ASSERT_TRUE(SameBits(closest, baseClosest)) << name << ": " << c.Describe();
-                    }
-                    if (anyFound) {
-                        ASSERT_TRUE(SameBits(any, baseAny)) << name << " (any hit): " << c.Describe();
-                    }
-                    for (size_t h = 0; h < all.size(); ++h) {
-                        ASSERT_TRUE(SameBits(all[h], baseAll[h])) << name << " (all hits, #" << h << "): " << c.Describe();
-                    }
-                }
+                ASSERT_NO_FATAL_FAILURE(ExpectEveryPathAgrees(w, RandomCase(w, rng), paths, hits));
             }
         }
         EXPECT_GT(hits, 700);  // the cases must exercise hits, not only misses
         RecordProperty("closest_hits", hits);
+    }
+
+    // A world past LargeStructureBytes (WorldBVH.h): the 8-lane paths walk the quantised nodes
+    // (8-bit child planes, rounded outward), the baseline the full-precision ones; every path must
+    // still give brute force's answers and the baseline's bit for bit (an any hit: one of its hits).
+    TEST(RayQueryPath, LargeWorld_QuantisedWalkGivesTheBaselinesAnswersBitForBit) {
+        const RestorePath restore;
+        const std::vector<RayQueryPath> paths = AvailablePaths();
+        RandomWorld w(7101u, 30000);
+        std::mt19937 rng(7101u);
+        AddDeltaObjects(w, 40, rng);
+        w.world.UpdateAccelerationStructure();
+        ASSERT_GT(w.world.GetAccelerationStats().quantisedNodes, 0u) << "the world must be large enough for the quantised walk";
+        int hits = 0;
+        for (int i = 0; i < 300; ++i) {
+            ASSERT_NO_FATAL_FAILURE(ExpectEveryPathAgrees(w, RandomCase(w, rng), paths, hits, false));
+        }
+        EXPECT_GT(hits, 100);
     }
 
     // The packet query (RaycastClosestBatch's runs of 16, RaycastPixels' 4x4 tiles) against

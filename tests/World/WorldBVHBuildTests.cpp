@@ -82,3 +82,60 @@ TEST(WorldBVHBuild, EverythingRemovedThenRefilled_EqualsExhaustive) {
     EXPECT_EQ(Mismatches(world, rng, 30.0f, 20), 0);
     EXPECT_EQ(world.GetAccelerationStats().mainObjects + world.GetAccelerationStats().deltaObjects, 0u);
 }
+
+// Boxes spread over [-1e4, 1e4] and far from the origin (1e6), points (zero extent) and emptied
+// slots: every quantised child box (BVH.h, BVH8QuantisedNode) decodes to a box that holds the
+// node's own child box, within two grid steps per plane, and exactly the non-empty lanes are live.
+TEST(WorldBVHBuild, QuantisedNodes_HoldEveryChildBoxWithinTwoSteps) {
+    using NCL::CSC8503::BVH8;
+    using NCL::CSC8503::BVH8QuantisedNode;
+    using NCL::CSC8503::BVHBox;
+    std::mt19937 rng(77);
+    std::vector<BVHBox> boxes;
+    for (int i = 0; i < 6000; ++i) {
+        const float spread = i % 3 == 0 ? 10000.0f : 50.0f;
+        const float offset = i % 5 == 0 ? 1e6f : 0.0f;
+        const float half = i % 7 == 0 ? 0.0f : NCL::Maths::Uniform(rng, 0.01f, 3.0f);
+        BVHBox b;
+        for (int a = 0; a < 3; ++a) {
+            const float c = offset + NCL::Maths::Uniform(rng, -spread, spread);
+            b.min[a] = c - half;
+            b.max[a] = c + half;
+        }
+        boxes.push_back(b);
+    }
+    BVH8 bvh;
+    std::vector<uint32_t> order;
+    bvh.Build(boxes, order);
+    for (uint32_t s = 0; s < bvh.SlotCount(); s += 9) {
+        bvh.SetPrimitiveBox(s, BVHBox::Empty());
+    }
+    bvh.Refit();
+    std::vector<BVH8QuantisedNode> q;
+    ASSERT_TRUE(NCL::CSC8503::QuantiseNodes(bvh, q));
+    ASSERT_EQ(q.size(), bvh.NodeCount());
+    int live = 0;
+    for (size_t k = 0; k < q.size(); ++k) {
+        const BVH8::Node& n = bvh.NodeData()[k];
+        for (uint32_t i = 0; i < BVH8::NodeWidth; ++i) {
+            ASSERT_EQ(q[k].child[i], n.child[i]);
+            const bool empty = !(n.bounds[0][i] <= n.bounds[3][i] && n.bounds[1][i] <= n.bounds[4][i] &&
+                                 n.bounds[2][i] <= n.bounds[5][i]);
+            ASSERT_EQ((q[k].lanes >> i) & 1u, empty ? 0u : 1u) << "node " << k << " lane " << i;
+            if (empty) {
+                continue;
+            }
+            ++live;
+            for (int a = 0; a < 3; ++a) {
+                const float s = q[k].scale[a];
+                const float lo = q[k].origin[a] + static_cast<float>(q[k].q[a][i]) * s;
+                const float hi = q[k].origin[a] + static_cast<float>(q[k].q[a + 3][i]) * s;
+                ASSERT_LE(lo, n.bounds[a][i]) << "node " << k << " lane " << i << " axis " << a;
+                ASSERT_GE(hi, n.bounds[a + 3][i]) << "node " << k << " lane " << i << " axis " << a;
+                ASSERT_LE(n.bounds[a][i] - lo, 2.0f * s) << "node " << k << " lane " << i << " axis " << a;
+                ASSERT_LE(hi - n.bounds[a + 3][i], 2.0f * s) << "node " << k << " lane " << i << " axis " << a;
+            }
+        }
+    }
+    EXPECT_GT(live, 1000);
+}

@@ -4,6 +4,7 @@
 // BVHDetail::RayLanes, so the same lanes pass with the same entry distances.
 struct Lanes {
     static constexpr bool VisitSetBits = true;  // BVHTraverse.inl
+    static constexpr bool QuantisedNodes = true;
     __m256 orgNear[3], orgFar[3], invNear[3], invFar[3];
     int nearRow[3], farRow[3];
     explicit Lanes(const BVHRay& r) {
@@ -33,6 +34,29 @@ struct Lanes {
         return static_cast<uint32_t>(_mm256_cmp_ps_mask(tn, tf, _CMP_LE_OS));
 #else
         return static_cast<uint32_t>(_mm256_movemask_ps(_mm256_cmp_ps(tn, tf, _CMP_LE_OS)));
+#endif
+    }
+    // The same test on the decoded planes of a quantised node (BVH8QuantisedNode), empty lanes
+    // masked off.
+    uint32_t TestNode(const BVH8QuantisedNode& n, float tmax, float* tNear) const {
+        auto plane = [&n](int row, int axis) {
+            const __m128i q = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(n.q[row]));
+            const __m256 qf = _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(q));
+            return _mm256_add_ps(_mm256_mul_ps(qf, _mm256_set1_ps(n.scale[axis])), _mm256_set1_ps(n.origin[axis]));
+        };
+        const __m256 n0 = _mm256_mul_ps(_mm256_sub_ps(plane(nearRow[0], 0), orgNear[0]), invNear[0]);
+        const __m256 n1 = _mm256_mul_ps(_mm256_sub_ps(plane(nearRow[1], 1), orgNear[1]), invNear[1]);
+        const __m256 n2 = _mm256_mul_ps(_mm256_sub_ps(plane(nearRow[2], 2), orgNear[2]), invNear[2]);
+        const __m256 f0 = _mm256_mul_ps(_mm256_sub_ps(plane(farRow[0], 0), orgFar[0]), invFar[0]);
+        const __m256 f1 = _mm256_mul_ps(_mm256_sub_ps(plane(farRow[1], 1), orgFar[1]), invFar[1]);
+        const __m256 f2 = _mm256_mul_ps(_mm256_sub_ps(plane(farRow[2], 2), orgFar[2]), invFar[2]);
+        const __m256 tn = _mm256_max_ps(n0, _mm256_max_ps(n1, _mm256_max_ps(n2, _mm256_setzero_ps())));
+        const __m256 tf = _mm256_min_ps(f0, _mm256_min_ps(f1, _mm256_min_ps(f2, _mm256_set1_ps(tmax))));
+        _mm256_store_ps(tNear, tn);
+#if NCL_LANES_MASK_REGISTERS
+        return static_cast<uint32_t>(_mm256_cmp_ps_mask(tn, tf, _CMP_LE_OS)) & n.lanes;
+#else
+        return static_cast<uint32_t>(_mm256_movemask_ps(_mm256_cmp_ps(tn, tf, _CMP_LE_OS))) & n.lanes;
 #endif
     }
     // The lower four lanes.

@@ -71,8 +71,16 @@ bool Visit(const WorldBVHDetail::QueryData& d, const Ray& r, float& tmax, VisitF
     };
     // Parenthesised: argument-dependent lookup would also find NCL::CSC8503's copy (BVH.h), which
     // is compiled for the baseline; this must be the copy of the enclosing namespace.
-    return (TraverseBVH8<Lanes, Count>)(*d.deltaTree, br, tmax, onSlot(d.deltaShapes), pre(d.deltaShapes), counters) ||
-           (TraverseBVH8<Lanes, Count>)(*d.mainTree, br, tmax, onSlot(d.mainShapes), pre(d.mainShapes), counters);
+    if ((TraverseBVH8<Lanes, Count>)(*d.deltaTree, br, tmax, onSlot(d.deltaShapes), pre(d.deltaShapes), counters)) {
+        return true;
+    }
+    if constexpr (Lanes::QuantisedNodes) {
+        if (d.mainQuantised) {
+            return (TraverseNodes<Lanes, Count>)(*d.mainTree, d.mainQuantised, br, tmax, onSlot(d.mainShapes),
+                                                 pre(d.mainShapes), counters);
+        }
+    }
+    return (TraverseBVH8<Lanes, Count>)(*d.mainTree, br, tmax, onSlot(d.mainShapes), pre(d.mainShapes), counters);
 }
 
 // The one traversal of every query: filters, tests and hands hits to the collector.

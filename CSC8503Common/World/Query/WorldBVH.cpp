@@ -371,8 +371,12 @@ void WorldBVH::Update(std::span<const std::unique_ptr<GameObject>> objects) {
 
 void WorldBVH::PublishQueryData() {
     mainBytes = mainTree.MemoryBytes() + mainShapes.size() * sizeof(SlotShape);
-    queryData = {&mainTree, mainShapes.data(), &deltaTree, deltaShapes.data(), always,
-                 mainBytes > WorldBVHDetail::PrefetchShapesBytes};
+    const bool large = mainBytes > WorldBVHDetail::LargeStructureBytes;
+    if (!large || !QuantiseNodes(mainTree, mainQuantised)) {
+        std::vector<BVH8QuantisedNode>().swap(mainQuantised);
+    }
+    queryData = {&mainTree, mainShapes.data(), mainQuantised.empty() ? nullptr : mainQuantised.data(),
+                 &deltaTree, deltaShapes.data(), always, large};
 }
 
 void WorldBVH::RefreshFilters(GameObject& o) {
@@ -390,7 +394,9 @@ WorldBVH::Stats WorldBVH::GetStats() const {
     s.deltaObjects = deltaLive;
     s.alwaysObjects = always.size();
     s.nodes = mainTree.NodeCount() + deltaTree.NodeCount();
-    s.treeBytes = mainTree.MemoryBytes() + deltaTree.MemoryBytes() + dirtyMain.capacity() * sizeof(uint32_t);
+    s.quantisedNodes = mainQuantised.size();
+    s.treeBytes = mainTree.MemoryBytes() + mainQuantised.capacity() * sizeof(BVH8QuantisedNode) +
+                  deltaTree.MemoryBytes() + dirtyMain.capacity() * sizeof(uint32_t);
     s.slotBytes = (mainShapes.capacity() + deltaShapes.capacity()) * sizeof(SlotShape) +
                   (deltaObjects.capacity() + always.capacity()) * sizeof(GameObject*) +
                   tracking.capacity() * sizeof(Tracking);

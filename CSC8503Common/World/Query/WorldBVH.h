@@ -45,16 +45,19 @@ namespace NCL::CSC8503 {
         struct QueryData {
             const BVH8* mainTree;
             const SlotShape* mainShapes;
+            const BVH8QuantisedNode* mainQuantised;  // mainTree's nodes quantised, or nullptr: walk its own
             const BVH8* deltaTree;
             const SlotShape* deltaShapes;
             std::span<GameObject* const> always;
             // Whether a walk starts loading a leaf block's shape records as soon as the ray passes
-            // the block's box in its parent: true once the main tree and its records pass
-            // PrefetchShapesBytes, below which they stay in the core's own caches and the early
-            // loads cost more than they save.
+            // the block's box in its parent.
             bool prefetchShapes = false;
         };
-        inline constexpr size_t PrefetchShapesBytes = size_t{2} << 20;
+        // Past this size of the main tree and its shape records, the 8-lane walks read the
+        // quantised nodes (half the bytes) and prefetch shape records early (prefetchShapes);
+        // below it everything stays in the core's own caches, where decoding and early loads
+        // cost more than they save (docs/performance.md).
+        inline constexpr size_t LargeStructureBytes = size_t{2} << 20;
     }
 
     // Where an object lives (its Tracking entry, by the object's world handle, as Jolt's broad
@@ -75,6 +78,7 @@ namespace NCL::CSC8503 {
             size_t deltaObjects = 0;
             size_t alwaysObjects = 0;
             size_t nodes = 0;
+            size_t quantisedNodes = 0;  // main tree nodes the 8-lane walks read quantised (0 below LargeStructureBytes)
             size_t bytes = 0;       // treeBytes + slotBytes
             size_t treeBytes = 0;   // both trees: nodes, leaf boxes, parent links, refit bookkeeping
             size_t slotBytes = 0;   // per-slot shape copies (64 B each, padding slots included), object lists, tracking
@@ -159,6 +163,8 @@ namespace NCL::CSC8503 {
 
         std::vector<Tracking> tracking;  // by world handle
         BVH8 mainTree;
+        // mainTree's nodes quantised, remade by PublishQueryData past LargeStructureBytes, else empty.
+        std::vector<BVH8QuantisedNode> mainQuantised;
         std::vector<SlotShape> mainShapes;  // slot -> shape and object; object nullptr for padding or removed
         BVH8 deltaTree;
         std::vector<GameObject*> deltaObjects;  // slot -> object (after the last delta build) then new ones
@@ -175,7 +181,7 @@ namespace NCL::CSC8503 {
         uint64_t refitCount = 0;
         std::atomic<bool> needsUpdate{false};
         // What the queries read, as of the last Update() or Clear().
-        WorldBVHDetail::QueryData queryData{&mainTree, nullptr, &deltaTree, nullptr, {}};
+        WorldBVHDetail::QueryData queryData{&mainTree, nullptr, nullptr, &deltaTree, nullptr, {}};
         size_t mainBytes = 0;  // the main tree and its shape records, as of the last Update() or Clear()
 
         std::vector<BVHBox> scratchBoxes;
