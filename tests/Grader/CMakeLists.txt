@@ -10,9 +10,6 @@ set(exercise ${PROJECT_SOURCE_DIR}/CSC8503/Exercise)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
 set(check ${CMAKE_CURRENT_SOURCE_DIR}/check_grades.py)
 file(GLOB solution_files RELATIVE ${exercise}/Solution CONFIGURE_DEPENDS ${exercise}/Solution/*.cpp)
-if(NOT NCL_STUDENT_FILES)
-    set(NCL_STUDENT_FILES ${solution_files})  # the four files of a student folder
-endif()
 
 # Solutions graded as tools/grade.sh --sanitize does (ASan + UBSan): their mistake only shows so.
 set(sanitized_solutions overflow)
