@@ -1,8 +1,9 @@
 // raycast-bench's closing summary: the README's three tables (incoherent rays, camera rays,
-// build and memory) with every engine's figures, and issue 12's targets, each from this run.
+// build and memory) with every engine's figures, and the world query's targets, each from this run.
 #include "BenchReport.h"
 #include "BenchScene.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -88,34 +89,43 @@ namespace RaycastBench {
                         ours.c_str(), bytes(UserMedium).c_str(), bytes(Embree).c_str(), bytes(Bullet).c_str());
         }
 
-        std::printf("\n## Targets (issue 12; one thread unless said, ratios from this run)\n\n");
+        std::printf("\n## Targets (one thread unless said, ratios from this run)\n\n");
         std::printf("| target | goal | measured | result |\n|---|---|--:|---|\n");
+        auto atLeast = [](std::optional<double> x, double goal) { return x ? std::optional<bool>(*x >= goal) : std::nullopt; };
         for (const SizeResult& r : results) {
             const auto& ru = r.runs;
             const std::string n = CountName(r.n);
             const auto user = Speedup(ru[Ours].timing[0], Faster(r, UserMedium, UserHigh, 0));
-            if (r.n == 100000) {
-                Row("100k, incoherent, vs Embree user geometry", ">= 2x", X(user), user ? std::optional<bool>(*user >= 2.0) : std::nullopt);
-                const auto bullet = Speedup(ru[Ours].timing[0], ru[Bullet].timing[0]);
-                Row("100k, incoherent, vs Bullet", ">= 30x", X(bullet), bullet ? std::optional<bool>(*bullet >= 30.0) : std::nullopt);
+            const double goal = r.n == 100000 || r.n == 1000000 ? 2.0 : 1.0;
+            const std::string incoherent = n + ", incoherent, vs Embree user geometry";
+            Row(incoherent.c_str(), goal == 2.0 ? ">= 2x" : ">= 1x", X(user), atLeast(user, goal));
+            if (r.n <= 1000) {
                 const auto cam = Speedup(ru[Batch1].timing[1], Faster(r, UserMedium8, UserHigh8, 1));
-                Row("100k, camera rays, batch vs Embree 8-ray packets", ">= 2x", X(cam), cam ? std::optional<bool>(*cam >= 2.0) : std::nullopt);
+                const auto cam16 = Speedup(ru[Batch1].timing[1], Faster(r, UserMedium16, UserHigh16, 1));
+                const std::string what = n + ", camera rays, batch vs Embree 8- and 16-ray packets";
+                Row(what.c_str(), ">= 1x", X(cam) + " / " + X(cam16),
+                    cam && cam16 ? std::optional<bool>(*cam >= 1.0 && *cam16 >= 1.0) : std::nullopt);
+                const bool built = ru[UserMedium].available && ru[UserHigh].available;
+                const double fastest = std::min(ru[UserMedium].build.buildMs, ru[UserHigh].build.buildMs);
+                const std::string b = n + ", build, vs Embree user geometry";
+                Row(b.c_str(), "no slower", Fixed(ru[Ours].build.buildMs, 1) + " ms (Embree " + Fixed(fastest, 1) + ")",
+                    built ? std::optional<bool>(ru[Ours].build.buildMs <= fastest) : std::nullopt);
+            }
+            if (r.n == 100000) {
+                const auto bullet = Speedup(ru[Ours].timing[0], ru[Bullet].timing[0]);
+                Row("100k, incoherent, vs Bullet", ">= 30x", X(bullet), atLeast(bullet, 30.0));
+                const auto cam = Speedup(ru[Batch1].timing[1], Faster(r, UserMedium8, UserHigh8, 1));
+                const auto cam16 = Speedup(ru[Batch1].timing[1], Faster(r, UserMedium16, UserHigh16, 1));
+                Row("100k, camera rays, batch vs Embree 8- and 16-ray packets", ">= 2x", X(cam) + " / " + X(cam16),
+                    cam && cam16 ? std::optional<bool>(*cam >= 2.0 && *cam16 >= 2.0) : std::nullopt);
                 const BuildStats& ob = ru[Ours].build;
-                const bool fasterBuild = ru[UserMedium].available && ob.buildMs < ru[UserMedium].build.buildMs;
-                Row("100k, build", "faster than Embree medium and <= 50 ms",
-                    Fixed(ob.buildMs, 1) + " ms (Embree medium " + Ms(r, UserMedium) + ")",
-                    ru[UserMedium].available ? std::optional<bool>(fasterBuild && ob.buildMs <= 50.0) : std::nullopt);
+                Row("100k, build", "<= 15 ms", Fixed(ob.buildMs, 1) + " ms", std::optional<bool>(ob.buildMs <= 15.0));
                 const double total = static_cast<double>(ob.reportedBytes) / 1e5;
                 Row("100k, index incl. shape records", "<= 64 B/object", Fixed(total, 1) + " B", ob.reportedBytes >= 0 ? std::optional<bool>(total <= 64.0) : std::nullopt);
                 const Timing& b1 = ru[Batch1].timing[0];
                 const Timing& b2 = ru[Batch2].timing[0];
                 const auto threads = Speedup(b2, b1);
-                Row("100k, batch on 2 threads vs 1", ">= 1.8x", X(threads), threads ? std::optional<bool>(*threads >= 1.8) : std::nullopt);
-            } else if (r.n == 1000 || r.n == 10000) {
-                const std::string what = n + ", incoherent, vs Embree user geometry";
-                Row(what.c_str(), ">= 1x", X(user), user ? std::optional<bool>(*user >= 1.0) : std::nullopt);
-            } else if (r.n == 1000000) {
-                Row("1M, incoherent, vs Embree user geometry", ">= 2x", X(user), user ? std::optional<bool>(*user >= 2.0) : std::nullopt);
+                Row("100k, batch on 2 threads vs 1", ">= 1.8x", X(threads), atLeast(threads, 1.8));
             }
         }
     }

@@ -1,5 +1,5 @@
 #pragma once
-// raycast-bench's triangle-mesh scenes (issue 12): one mesh at the identity pose, our
+// raycast-bench's triangle-mesh scenes: one mesh at the identity pose, our
 // TriangleMesh BVH (what MeshVolume::Raycast calls) against Embree's own RTC_GEOMETRY_TYPE_TRIANGLE
 // path at medium and high build quality, per ray (rtcIntersect1) and in 8- and 16-ray packets,
 // with the exhaustive triangle loop as the reference on a sample of the rays.

@@ -1,5 +1,5 @@
 // raycast-bench: GameWorld's closest-hit query against the tutorial's exhaustive loop, Bullet 3 and
-// Embree 3, on the same deterministic scenes and the same rays, in one process (issue 5).
+// Embree 3, on the same deterministic scenes and the same rays, in one process.
 // `raycast-bench --help` lists the options; the README gives the command and the table.
 #include "Agreement.h"
 #include "AllocationCounter.h"
