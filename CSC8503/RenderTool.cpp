@@ -204,7 +204,8 @@ namespace {
                 std::printf("%-9s %-7s %8.2f %8.2f %8.2f %8.2f %8.2f %6.2fx %10.2f\n", label, name, t.draw, t.resolve,
                             t.read, t.Frame(), t.encode, t.Frame() / std::max(floor.Frame(), 1e-6), t.Frame() + t.encode);
             }
-            std::printf("%-9s passes drawn: shadow map %d, world %d\n", "", r->ShadowPassesDrawn(), r->ScenePassesDrawn());
+            std::printf("%-9s passes drawn: shadow map %d (%d^2), world %d\n", "", r->ShadowPassesDrawn(), r->ShadowMapSide(),
+                        r->ScenePassesDrawn());
         }
         std::printf("load average after: %s\n", LoadAverage().c_str());
         return 0;

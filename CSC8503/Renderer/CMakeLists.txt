@@ -7,6 +7,7 @@ endif()
 
 add_library(GameTechRenderer STATIC
     GameTechRenderer.cpp
+    GameTechRendererMeshes.cpp
     GameTechRendererPick.cpp
     OverlayGeometry.cpp
 )

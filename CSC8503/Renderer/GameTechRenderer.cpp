@@ -56,7 +56,7 @@ namespace {
 GameTechRenderer::GameTechRenderer(HeadlessContext& context, const GameTechRendererOptions& options)
     : OGLRenderer(context, options.width, options.height, options.samples), options(options), pickBuffer(gl),
       sceneShader(gl),
-      shadowShader(gl), pickShader(gl), lineShader(gl), overlayShader(gl), cubeMesh(gl), sphereMesh(gl),
+      shadowShader(gl), pickShader(gl), lineShader(gl), overlayShader(gl), cubeMesh(gl),
       checkerboard(gl), lineStream(gl), overlayStream(gl), sceneCopy(gl) {}
 
 GameTechRenderer::~GameTechRenderer() {
@@ -83,15 +83,32 @@ Status GameTechRenderer::Init() {
     if (Status s = overlayShader.Load(shaders, "overlay.vert", "overlay.frag"); !s) return s;
     if (Status s = checkerboard.Load(options.assetDir / "Textures" / "checkerboard.png"); !s) return s;
     if (Status s = cubeMesh.Upload(MeshGeneration::Cube()); !s) return s;
-    if (Status s = sphereMesh.Upload(MeshGeneration::Sphere()); !s) return s;
 
     lineStream.Create({{MeshAttribute::Position, 3}, {MeshAttribute::Colour, 4}});
     overlayStream.Create({{MeshAttribute::Position, 2}, {MeshAttribute::Colour, 4}});
 
-    const int size = std::max(options.shadowMapSize, 16);
-    gl.glGenTextures(1, &shadowTexture);
+    options.shadowMapSize = std::max(options.shadowMapSize, 16);
+    if (Status s = AllocateShadowMap(ShadowMapSide(Width(), Height(), options.shadowMapSize)); !s) return s;
+    if (Status s = InitFrame(); !s) return s;
+    return CheckGL("renderer set-up");
+}
+
+int GameTechRenderer::ShadowMapSide(int width, int height, int largest) {
+    const int wanted = 4 * std::max(width, height);
+    int side = 256;
+    while (side < wanted && side < largest) {
+        side *= 2;
+    }
+    return std::min(side, std::max(largest, 16));
+}
+
+Status GameTechRenderer::AllocateShadowMap(int side) {
+    if (side == shadowSide && shadowFBO) {
+        return Status::Ok();
+    }
+    if (!shadowTexture) gl.glGenTextures(1, &shadowTexture);
     gl.glBindTexture(GL_TEXTURE_2D, shadowTexture);
-    gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size, size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+    gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, side, side, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
     gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -99,7 +116,7 @@ Status GameTechRenderer::Init() {
     gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
     gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
     gl.glBindTexture(GL_TEXTURE_2D, 0);
-    gl.glGenFramebuffers(1, &shadowFBO);
+    if (!shadowFBO) gl.glGenFramebuffers(1, &shadowFBO);
     gl.glBindFramebuffer(GL_FRAMEBUFFER, shadowFBO);
     gl.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadowTexture, 0);
     gl.glDrawBuffer(GL_NONE);
@@ -107,87 +124,31 @@ Status GameTechRenderer::Init() {
     const GLenum complete = gl.glCheckFramebufferStatus(GL_FRAMEBUFFER);
     gl.glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (complete != GL_FRAMEBUFFER_COMPLETE) {
-        return Status::Error("shadow map framebuffer incomplete (status 0x" + std::to_string(complete) + ")");
+        shadowSide = 0;
+        return Status::Error("shadow map framebuffer " + std::to_string(side) + "x" + std::to_string(side) +
+                             " incomplete (status 0x" + std::to_string(complete) + ")");
     }
-    options.shadowMapSize = size;
-    if (Status s = InitFrame(); !s) return s;
-    return CheckGL("renderer set-up");
+    shadowSide = side;
+    ForgetShadowMap();
+    return Status::Ok();
 }
 
 Status GameTechRenderer::OnResize(int width, int height) {
     ForgetFrame();
     frameOverlay.Clear();
+    if (Status s = AllocateShadowMap(ShadowMapSide(width, height, options.shadowMapSize)); !s) {
+        return s;
+    }
     return pickBuffer.Create(width, height, 1);
-}
-
-const OGLMesh* GameTechRenderer::CapsuleMesh(float halfHeight, float radius) {
-    auto key = std::make_pair(halfHeight, radius);
-    auto it = capsuleMeshes.find(key);
-    if (it != capsuleMeshes.end()) {
-        return it->second.get();
-    }
-    auto mesh = std::make_unique<OGLMesh>(gl);
-    if (!mesh->Upload(MeshGeneration::Capsule(halfHeight, radius))) {
-        return nullptr;
-    }
-    return capsuleMeshes.emplace(key, std::move(mesh)).first->second.get();
-}
-
-const OGLMesh* GameTechRenderer::TriangleMeshDrawing(const std::shared_ptr<const TriangleMesh>& mesh) {
-    auto it = triangleMeshes.find(mesh);
-    if (it != triangleMeshes.end()) {
-        return it->second.get();
-    }
-    const std::vector<Vector3> positions(mesh->Vertices().begin(), mesh->Vertices().end());
-    const std::vector<std::uint32_t> indices(mesh->Indices().begin(), mesh->Indices().end());
-    auto drawing = std::make_unique<OGLMesh>(gl);
-    if (!drawing->Upload(MeshGeneration::FromTriangles(positions, indices))) {
-        return nullptr;
-    }
-    return triangleMeshes.emplace(mesh, std::move(drawing)).first->second.get();
-}
-
-std::vector<GameTechRenderer::DrawItem> GameTechRenderer::CollectDrawItems(const GameWorld& world) {
-    std::vector<DrawItem> items;
-    items.reserve(world.GetObjectCount());
-    for (const auto& owned : world.GetObjects()) {
-        const GameObject& o = *owned;
-        const CollisionVolume* v = o.GetBoundingVolume();
-        if (!o.IsActive() || !v) {
-            continue;
-        }
-        const VolumeDrawing d = v->Drawing();
-        const Transform& t = o.GetTransform();
-        const Matrix4 translation = Matrix4::Translation(t.GetPosition());
-        const Matrix4 placed = d.rotates ? translation * Matrix4(t.GetOrientation()) : translation;
-        switch (d.shape) {
-            case VolumeDrawing::Shape::Cube:
-                items.push_back({&o, &cubeMesh, placed * Matrix4::Scale(d.scale)});
-                break;
-            case VolumeDrawing::Shape::Sphere:
-                items.push_back({&o, &sphereMesh, placed * Matrix4::Scale(d.scale)});
-                break;
-            case VolumeDrawing::Shape::Capsule:
-                if (const OGLMesh* mesh = CapsuleMesh(d.capsuleHalfHeight, d.capsuleRadius)) {
-                    items.push_back({&o, mesh, placed});
-                }
-                break;
-            case VolumeDrawing::Shape::TriangleMesh:
-                if (const OGLMesh* mesh = d.mesh ? TriangleMeshDrawing(d.mesh) : nullptr) {
-                    items.push_back({&o, mesh, placed});
-                }
-                break;
-            case VolumeDrawing::Shape::None:
-                break;  // not drawn (compound volumes)
-        }
-    }
-    return items;
 }
 
 void GameTechRenderer::FitLight(const std::vector<DrawItem>& items) {
     const Vector3 dir = options.lightDirection.Normalised();
     Bounds casters;
     Bounds all;
+    Bounds floor;
+    int floors = 0;
+    bool floorsClosed = true;
     for (const DrawItem& item : items) {
         Bounds b;
         if (!ObjectBounds(*item.object, b)) {
@@ -198,13 +159,23 @@ void GameTechRenderer::FitLight(const std::vector<DrawItem>& items) {
         if (item.object->GetLayer() != options.floorLayer) {
             casters.Add(b.min);
             casters.Add(b.max);
+        } else {
+            floor.Add(b.min);
+            floor.Add(b.max);
+            ++floors;
+            floorsClosed = floorsClosed && item.Closed();
         }
     }
+    // One convex floor lit from above with every caster above its top: a ray from any surface
+    // point towards the light rises and never meets the floor, and the floor's own faces that
+    // turn away from the light are unlit by the shading alone, so its depths decide nothing.
+    floorOnlyReceives = floors == 1 && floorsClosed && dir.y < 0.0f && !casters.Empty() && casters.min.y >= floor.max.y;
     if (casters.Empty()) {
         casters = all;
     }
     if (all.Empty()) {
         lightViewProj = Matrix4();
+        lightPixelsPerUnit = static_cast<float>(shadowSide) * 0.5f;
         return;
     }
     const Vector3 centre = (casters.min + casters.max) * 0.5f;
@@ -220,6 +191,9 @@ void GameTechRenderer::FitLight(const std::vector<DrawItem>& items) {
     Bounds lightAll;
     corners(all, [&](const Vector3& p) { lightAll.Add(view * p); });
     const float margin = 1.0f;
+    const float spanX = lightCasters.max.x - lightCasters.min.x + 2.0f * margin;
+    const float spanY = lightCasters.max.y - lightCasters.min.y + 2.0f * margin;
+    lightPixelsPerUnit = static_cast<float>(shadowSide) / std::max(std::min(spanX, spanY), 1e-6f);
     const Matrix4 proj = Matrix4::Orthographic(lightCasters.min.x - margin, lightCasters.max.x + margin,
                                                lightCasters.min.y - margin, lightCasters.max.y + margin,
                                                -lightAll.max.z - margin, -lightAll.min.z + margin);
@@ -229,21 +203,32 @@ void GameTechRenderer::FitLight(const std::vector<DrawItem>& items) {
 void GameTechRenderer::DrawShadowMap(const std::vector<DrawItem>& items) {
     ++shadowPasses;
     gl.glBindFramebuffer(GL_FRAMEBUFFER, shadowFBO);
-    gl.glViewport(0, 0, options.shadowMapSize, options.shadowMapSize);
+    gl.glViewport(0, 0, shadowSide, shadowSide);
     gl.glEnable(GL_DEPTH_TEST);
     gl.glDepthFunc(GL_LESS);
     gl.glDepthMask(GL_TRUE);
     gl.glClearDepth(1.0);
     gl.glClear(GL_DEPTH_BUFFER_BIT);
-    gl.glDisable(GL_CULL_FACE);
+    // A closed mesh's nearest faces to the light are its front faces: back faces culled change
+    // no depth. Triangle meshes may be open and are drawn two-sided.
+    gl.glCullFace(GL_BACK);
+    gl.glFrontFace(GL_CCW);
     gl.glEnable(GL_POLYGON_OFFSET_FILL);
     gl.glPolygonOffset(2.0f, 4.0f);
     shadowShader.Bind();
     SetMatrix(gl, shadowShader.Uniform("lightViewProjMatrix"), lightViewProj);
     const GLint model = shadowShader.Uniform("modelMatrix");
     for (const DrawItem& item : items) {
+        if (floorOnlyReceives && item.object->GetLayer() == options.floorLayer) {
+            continue;
+        }
+        if (item.Closed()) {
+            gl.glEnable(GL_CULL_FACE);
+        } else {
+            gl.glDisable(GL_CULL_FACE);
+        }
         SetMatrix(gl, model, item.model);
-        item.mesh->Draw();
+        item.shadowMesh->Draw();
     }
     gl.glDisable(GL_POLYGON_OFFSET_FILL);
 }
@@ -265,7 +250,7 @@ void GameTechRenderer::DrawScene(const std::vector<DrawItem>& items, const Matri
     SetVector3(gl, s.Uniform("lightDirection"), -options.lightDirection.Normalised());
     SetVector3(gl, s.Uniform("lightColour"), options.lightColour);
     SetVector3(gl, s.Uniform("cameraPos"), cameraPos);
-    const float texel = 1.0f / static_cast<float>(options.shadowMapSize);
+    const float texel = 1.0f / static_cast<float>(shadowSide);
     gl.glUniform1f(s.Uniform("shadowTexel"), texel);
     // One shadow-map texel in world units (the projection's x scale is 2 / width).
     gl.glUniform1f(s.Uniform("normalOffset"), 2.0f / std::max(lightViewProj(0, 0), 1e-6f) * texel * 1.5f);
@@ -370,8 +355,9 @@ void GameTechRenderer::DrawWorld(const std::vector<DrawItem>& items, const Rende
     }
     RenderInputs shadow;
     shadow.Add(lightViewProj);
+    shadow.Add(floorOnlyReceives);
     for (const DrawItem& item : items) {
-        shadow.Add(item.mesh);
+        shadow.Add(item.shadowMesh);
         shadow.Add(item.model);
     }
     if (shadow != shadowDrawn) {
@@ -387,11 +373,12 @@ void GameTechRenderer::DrawWorld(const std::vector<DrawItem>& items, const Rende
 }
 
 Status GameTechRenderer::Render(const GameWorld& world, const RenderFrameOptions& frame) {
-    const std::vector<DrawItem> items = CollectDrawItems(world);
+    std::vector<DrawItem> items = CollectDrawItems(world);
     const Camera& camera = world.GetMainCamera();
     const float aspect = static_cast<float>(Width()) / static_cast<float>(Height());
     const Matrix4 viewProj = camera.BuildProjectionMatrix(aspect) * camera.BuildViewMatrix();
     FitLight(items);
+    ChooseDetail(items, CameraDetail(camera, aspect, Height()), LightDetail(), options.detailPixels);
 
     // Everything DrawScene reads that varies (the options are fixed at Create).
     RenderInputs scene;

@@ -26,10 +26,24 @@ int GameTechRenderer::PickIDAt(const Image& pickMap, int x, int y) {
 }
 
 Status GameTechRenderer::RenderPickMap(const GameWorld& world, Image& out) {
-    const std::vector<DrawItem> items = CollectDrawItems(world);
+    std::vector<DrawItem> items = CollectDrawItems(world);
     const Camera& camera = world.GetMainCamera();
     const float aspect = static_cast<float>(Width()) / static_cast<float>(Height());
     const Matrix4 viewProj = camera.BuildProjectionMatrix(aspect) * camera.BuildViewMatrix();
+    const DetailScale view = CameraDetail(camera, aspect, Height());
+    ChooseDetail(items, view, view, 0.0f);  // the finest meshes: what the rays are checked against
+    RenderInputs inputs;  // everything the pass reads that varies
+    inputs.Add(viewProj);
+    for (const DrawItem& item : items) {
+        inputs.Add(item.mesh);
+        inputs.Add(item.model);
+        inputs.Add(item.object->GetWorldID());
+    }
+    if (inputs == pickDrawn && pickImage.width == Width() && pickImage.height == Height()) {
+        out = pickImage;
+        return Status::Ok();
+    }
+    pickDrawn.Clear();
 
     gl.glDisable(GL_DITHER);
     gl.glDisable(GL_BLEND);
@@ -58,5 +72,11 @@ Status GameTechRenderer::RenderPickMap(const GameWorld& world, Image& out) {
         return s;
     }
     frameBuffer.Bind();
-    return CheckGL("GameTechRenderer::RenderPickMap");
+    if (Status s = CheckGL("GameTechRenderer::RenderPickMap"); !s) {
+        return s;
+    }
+    ++pickPasses;
+    pickImage = out;
+    pickDrawn = std::move(inputs);
+    return Status::Ok();
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iterator>
 
 #include "MeshGeneration.h"
 
@@ -66,4 +67,38 @@ TEST(MeshGeneration, Plane_FacesUp) {
     const MeshData m = MeshGeneration::Plane();
     EXPECT_EQ(m.TriangleCount(), 2u);
     MeshGenerationTests::ExpectOutwardWinding(m);
+}
+
+TEST(MeshGeneration, SlicesFor_FewestLevelsWithinTheBound) {
+    // A circle of radius r pixels drawn as an inscribed n-gon: its edges lie r (1 - cos(pi / n))
+    // inside. SlicesFor picks the first level within 0.25 px; the level before it is not.
+    constexpr float Pi = 3.14159265358979323846f;
+    auto sag = [&](float r, int n) { return r * (1.0f - std::cos(Pi / static_cast<float>(n))); };
+    for (const float r : {0.1f, 1.0f, 3.0f, 5.0f, 10.0f, 30.0f, 60.0f, 100.0f, 116.0f}) {
+        SCOPED_TRACE(r);
+        const int n = MeshGeneration::SlicesFor(r, 0.25f);
+        EXPECT_LE(sag(r, n), 0.25f);
+        for (size_t i = 1; i < std::size(MeshGeneration::SliceLevels); ++i) {
+            if (MeshGeneration::SliceLevels[i] == n) EXPECT_GT(sag(r, MeshGeneration::SliceLevels[i - 1]), 0.25f);
+        }
+    }
+    // 3 px: 6 slices leave 3 (1 - cos 30 deg) = 0.40 px, 8 leave 0.23 px.
+    EXPECT_EQ(MeshGeneration::SlicesFor(3.0f, 0.25f), 8);
+    // Past 48 slices' reach (0.25 / (1 - cos 3.75 deg) = 116.7 px), and for no bound: the finest.
+    EXPECT_EQ(MeshGeneration::SlicesFor(117.0f, 0.25f), MeshGeneration::DefaultSlices);
+    EXPECT_EQ(MeshGeneration::SlicesFor(1e6f, 0.25f), MeshGeneration::DefaultSlices);
+    EXPECT_EQ(MeshGeneration::SlicesFor(INFINITY, 0.25f), MeshGeneration::DefaultSlices);
+    EXPECT_EQ(MeshGeneration::SlicesFor(1.0f, 0.0f), MeshGeneration::DefaultSlices);
+    EXPECT_EQ(MeshGeneration::StacksFor(MeshGeneration::DefaultSlices), MeshGeneration::DefaultStacks);
+}
+
+TEST(MeshGeneration, SmallSphere_TensOfTriangles_CloseOne_AsBefore) {
+    // A sphere 6 px across on screen (radius 3): 8 slices, 5 stacks, 8 * (2 * 5 - 2) = 64
+    // triangles (the poles' rings are fans). 400 px across: the full 48 x 32, 48 * 62 = 2976.
+    const int few = MeshGeneration::SlicesFor(3.0f, 0.25f);
+    EXPECT_EQ(MeshGeneration::Sphere(few, MeshGeneration::StacksFor(few)).TriangleCount(), 64u);
+    const int many = MeshGeneration::SlicesFor(200.0f, 0.25f);
+    EXPECT_EQ(MeshGeneration::Sphere(many, MeshGeneration::StacksFor(many)).TriangleCount(),
+              MeshGeneration::Sphere().TriangleCount());
+    EXPECT_EQ(MeshGeneration::Sphere().TriangleCount(), 2976u);
 }

@@ -114,6 +114,54 @@ namespace RenderPassSkipTests {
         Debug::Clear();
     }
 
+    TEST(RenderPasses, PickMap_RedrawnOnlyWhenWhatItShowsChanges) {
+        // Kept renderer's pick map after each change == a fresh renderer's; a recolour (not in the
+        // pick map) and a Render in between draw no pick pass, a move or a camera move one each.
+        NCL_GAME_RENDERER_OR_SKIP(ctx, renderer);
+        TutorialGame game;
+        GameWorld& world = game.GetWorld();
+        GameObject* object = nullptr;
+        for (const auto& o : world.GetObjects()) {
+            if (!object && o->GetLayer() != GameLayer::Floor) object = o.get();
+        }
+        ASSERT_NE(object, nullptr);
+        auto pick = [&](GameTechRenderer& r) {
+            Image image;
+            EXPECT_TRUE(r.RenderPickMap(world, image).IsOk());
+            return image;
+        };
+        auto fresh = [&] {
+            std::unique_ptr<GameTechRenderer> f;
+            EXPECT_TRUE(GameRenderTestSupport::CreateRenderer(*ctx, f).IsOk());
+            return f ? pick(*f) : Image();
+        };
+        const struct {
+            const char* change;
+            std::function<void()> apply;
+            int pickPasses;
+        } steps[] = {
+            {"first", [] {}, 1},
+            {"nothing", [] {}, 0},
+            {"recoloured, a picture drawn", [&] {
+                 object->SetColour(Vector4(0.1f, 0.9f, 0.3f, 1));
+                 (void)Frame(*renderer, world, {});
+             }, 0},
+            {"object moved", [&] { object->GetTransform().SetPosition(object->GetTransform().GetPosition() + Vector3(0, 2, 0)); }, 1},
+            {"camera moved", [&] { world.GetMainCamera().SetPosition(world.GetMainCamera().GetPosition() + Vector3(1, 1, 0)); }, 1},
+        };
+        Image previous;
+        for (const auto& step : steps) {
+            SCOPED_TRACE(step.change);
+            step.apply();
+            const int before = renderer->PickPassesDrawn();
+            const Image kept = pick(*renderer);
+            EXPECT_EQ(renderer->PickPassesDrawn() - before, step.pickPasses);
+            EXPECT_TRUE(kept.rgba == fresh().rgba) << "the kept pick map differs from a fresh renderer's";
+            if (step.pickPasses > 0 && !previous.rgba.empty()) EXPECT_FALSE(kept.rgba == previous.rgba);
+            previous = kept;
+        }
+    }
+
     TEST(RenderPasses, Resize_RedrawsAtTheNewSize) {
         NCL_GAME_RENDERER_OR_SKIP(ctx, renderer);
         TutorialGame game;

@@ -72,6 +72,20 @@ namespace {
     }
 }
 
+int MeshGeneration::SlicesFor(float radius, float maxDeviation) {
+    if (!std::isfinite(radius) || !(maxDeviation > 0.0f)) {
+        return DefaultSlices;
+    }
+    for (const int slices : SliceLevels) {
+        if (radius * (1.0f - std::cos(Pi / static_cast<float>(slices))) <= maxDeviation) {
+            return slices;
+        }
+    }
+    return DefaultSlices;
+}
+
+int MeshGeneration::StacksFor(int slices) { return std::max(3, slices * 2 / 3); }
+
 MeshData MeshGeneration::Cube() {
     MeshData m;
     // For each face: its normal and two in-face axes (u, v) with u x v = normal.

@@ -22,6 +22,17 @@ namespace NCL::Rendering {
     namespace MeshGeneration {
         constexpr int DefaultSlices = 48;  // around the axis
         constexpr int DefaultStacks = 32;  // pole to pole (sphere) / per cap (capsule: half of it)
+        // The slice counts a level of detail picks from (SlicesFor), coarsest first.
+        constexpr int SliceLevels[] = {6, 8, 12, 16, 24, 32, DefaultSlices};
+
+        // Level of detail: the fewest SliceLevels whose inscribed polygon keeps within
+        // `maxDeviation` of a circle of radius `radius` (one unit for both, e.g. pixels): the
+        // sagitta radius * (1 - cos(pi / slices)); DefaultSlices when none does, or for a radius
+        // that is not finite.
+        int SlicesFor(float radius, float maxDeviation);
+        // Stacks, pole to pole, for `slices`: two thirds of them, at least 3 (DefaultStacks at
+        // DefaultSlices); a capsule's cap has half as many.
+        int StacksFor(int slices);
 
         // The cube from -1 to +1 (scale by half dimensions): 24 vertices, 12 triangles.
         MeshData Cube();
