@@ -13,6 +13,7 @@ Exit 0: all held; 1: a check failed (printed); 2: bad usage.
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -32,6 +33,21 @@ def selections(out_dir):
             if "source" in e:
                 rows.append((e["source"], e["hit"]["object"] if e.get("hit") else None))
     return rows
+
+
+def student_folder(exercise, name, tree):
+    """The folder the build uses: the template itself, or a copy of it with the files of
+    CSC8503/Exercise/NAME over it (a reference folder holds only the files it writes)."""
+    template = os.path.join(exercise, "Template")
+    if name == "Template":
+        return template
+    folder = os.path.join(tree, "folder-" + name.lower())
+    os.makedirs(folder, exist_ok=True)
+    for layer in (template, os.path.join(exercise, name)):
+        for f in os.listdir(layer):
+            if f.endswith(".cpp"):
+                shutil.copy2(os.path.join(layer, f), os.path.join(folder, f))
+    return folder
 
 
 def demo(exe, source, out_dir):
@@ -59,7 +75,7 @@ def main():
 
     for name in ("Template", "Solution"):
         r = run(["cmake", "-S", a.source, "--preset", "exercise", "-B", a.tree,
-                 f"-DNCL_EXERCISE_DIR={os.path.join(folders, name)}", f"-DNCL_WARNINGS_AS_ERRORS={a.werror}"],
+                 f"-DNCL_EXERCISE_DIR={student_folder(folders, name, a.tree)}", f"-DNCL_WARNINGS_AS_ERRORS={a.werror}"],
                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         if r.returncode != 0:
             print(r.stdout)

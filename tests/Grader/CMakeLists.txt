@@ -9,7 +9,6 @@ find_program(NCL_PATCH_EXECUTABLE patch REQUIRED)
 set(exercise ${PROJECT_SOURCE_DIR}/CSC8503/Exercise)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
 set(check ${CMAKE_CURRENT_SOURCE_DIR}/check_grades.py)
-file(GLOB solution_files RELATIVE ${exercise}/Solution CONFIGURE_DEPENDS ${exercise}/Solution/*.cpp)
 
 # Solutions graded as tools/grade.sh --sanitize does (ASan + UBSan): their mistake only shows so.
 set(sanitized_solutions overflow)
@@ -26,32 +25,43 @@ function(ncl_grader_test name folder)
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endfunction()
 
-ncl_grader_test(template ${exercise}/Template)
-ncl_grader_test(solution ${exercise}/Solution)
-ncl_grader_test(listings ${exercise}/Listings)
-
-file(GLOB patches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/solutions/*.patch)
-foreach(patch IN LISTS patches)
-    get_filename_component(name ${patch} NAME_WE)
+# A graded folder made in the build tree: the template's four files (what the student starts with,
+# the provided CameraRays.cpp among them), then those of each LAYERS folder over them (Solution and
+# Listings hold only the files they write), then PATCH applied. Files are copied only when changed,
+# so a reconfigure does not rebuild every grader.
+function(ncl_student_folder name)
+    cmake_parse_arguments(F "" "PATCH" "LAYERS" ${ARGN})
     set(scratch ${CMAKE_CURRENT_BINARY_DIR}/solutions/.${name})
     set(folder ${CMAKE_CURRENT_BINARY_DIR}/solutions/${name})
     file(REMOVE_RECURSE ${scratch})
-    file(MAKE_DIRECTORY ${folder})
-    foreach(f IN LISTS solution_files)
-        file(COPY ${exercise}/Solution/${f} DESTINATION ${scratch})
-        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${exercise}/Solution/${f})
+    file(MAKE_DIRECTORY ${scratch} ${folder})
+    foreach(layer IN ITEMS ${exercise}/Template ${F_LAYERS})
+        file(GLOB files CONFIGURE_DEPENDS ${layer}/*.cpp)
+        file(COPY ${files} DESTINATION ${scratch})
     endforeach()
-    execute_process(COMMAND ${NCL_PATCH_EXECUTABLE} -p1 -s -d ${scratch} -i ${patch}
-                    RESULT_VARIABLE rc OUTPUT_VARIABLE said ERROR_VARIABLE said)
-    if(NOT rc EQUAL 0)
-        message(FATAL_ERROR "${patch} does not apply to ${exercise}/Solution: ${said}")
+    if(F_PATCH)
+        execute_process(COMMAND ${NCL_PATCH_EXECUTABLE} -p1 -s -d ${scratch} -i ${F_PATCH}
+                        RESULT_VARIABLE rc OUTPUT_VARIABLE said ERROR_VARIABLE said)
+        if(NOT rc EQUAL 0)
+            message(FATAL_ERROR "${F_PATCH} does not apply to ${F_LAYERS}: ${said}")
+        endif()
     endif()
-    # Copied only when changed, so a reconfigure does not rebuild every wrong solution.
-    foreach(f IN LISTS solution_files)
+    file(GLOB files RELATIVE ${scratch} ${scratch}/*.cpp)
+    foreach(f IN LISTS files)
         file(COPY_FILE ${scratch}/${f} ${folder}/${f} ONLY_IF_DIFFERENT)
     endforeach()
     file(REMOVE_RECURSE ${scratch})
     ncl_grader_test(${name} ${folder})
+endfunction()
+
+ncl_grader_test(template ${exercise}/Template)
+ncl_student_folder(solution LAYERS ${exercise}/Solution)
+ncl_student_folder(listings LAYERS ${exercise}/Listings)
+
+file(GLOB patches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/solutions/*.patch)
+foreach(patch IN LISTS patches)
+    get_filename_component(name ${patch} NAME_WE)
+    ncl_student_folder(${name} LAYERS ${exercise}/Solution PATCH ${patch})
 endforeach()
 
 add_test(NAME Grader.EveryCheckFails COMMAND ${Python3_EXECUTABLE} ${check} table ${out} ${PROJECT_SOURCE_DIR})
