@@ -1,5 +1,7 @@
 #include "ReportPage.h"
 
+#include "HtmlText.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -8,40 +10,6 @@
 using namespace NCL::CSC8503;
 
 namespace {
-    std::string Escape(const std::string& text) {
-        std::string out;
-        out.reserve(text.size());
-        for (const char c : text) {
-            switch (c) {
-                case '&': out += "&amp;"; break;
-                case '<': out += "&lt;"; break;
-                case '>': out += "&gt;"; break;
-                case '"': out += "&quot;"; break;
-                case '\'': out += "&#39;"; break;
-                default: out += c;
-            }
-        }
-        return out;
-    }
-
-    // A name inside --out as a relative URL: every byte outside the unreserved set and '/' is
-    // percent-encoded, so '#', '?', '%' and spaces in a screenshot's name still load.
-    std::string Url(const std::string& name) {
-        static const char* hex = "0123456789ABCDEF";
-        std::string out;
-        for (const unsigned char c : name) {
-            if ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
-                c == '.' || c == '~' || c == '/') {
-                out += static_cast<char>(c);
-            } else {
-                out += '%';
-                out += hex[c >> 4];
-                out += hex[c & 15];
-            }
-        }
-        return Escape(out);
-    }
-
     std::string Number(double v, const char* format = "%.4g") {
         char text[48];
         std::snprintf(text, sizeof text, format, v);
@@ -63,20 +31,13 @@ namespace {
         return "<a class=\"line-link\" href=\"#line-" + l + "\">line " + l + "</a>";
     }
 
+    // After HtmlBaseStyle: the report's summary, script, strips, comparisons, slider and video.
     const char* Style = R"(
-:root{--ok:#1b7a35;--bad:#b3261e;--ink:#1d1d1f;--soft:#5f6368;--line:#dadce0}
-*{box-sizing:border-box}body{margin:0;font:15px/1.45 system-ui,sans-serif;color:var(--ink);background:#fafafa}
-header,section{max-width:1240px;margin:0 auto;padding:12px 16px}h1{font-size:22px;margin:8px 0}h2{font-size:18px;margin:18px 0 8px}
-table{border-collapse:collapse;width:100%;background:#fff}th,td{border-bottom:1px solid var(--line);padding:4px 8px;text-align:left;vertical-align:top}
-th{background:#f1f3f4;position:sticky;top:0}.wide{overflow-x:auto}.num{text-align:right;font-variant-numeric:tabular-nums}
-.pass{color:var(--ok)}.fail{color:var(--bad)}tr.fail{background:#fdecea}code,pre{font:13px/1.4 ui-monospace,monospace}
+tr.fail{background:#fdecea}
 .summary{display:grid;grid-template-columns:repeat(auto-fill,minmax(170px,1fr));gap:8px}.summary div{background:#fff;border:1px solid var(--line);border-radius:6px;padding:8px}
 .summary b{display:block;font-size:20px}ol.script{background:#fff;border:1px solid var(--line);padding:6px 6px 6px 52px;margin:0;overflow-x:auto}
 ol.script li{white-space:pre;font:13px/1.5 ui-monospace,monospace}ol.script li:target,tr:target,figure:target{background:#fff3c4}
 ol.script .frame-link{float:right;font:12px system-ui;margin-left:12px}.strip{display:grid;grid-template-columns:repeat(auto-fill,minmax(240px,1fr));gap:12px}
-figure{margin:0;background:#fff;border:1px solid var(--line);border-radius:6px;padding:6px}figure .shot{position:relative;display:block}
-figure img{display:block;width:100%;height:auto;image-rendering:auto}figcaption{font-size:13px;color:var(--soft)}
-.click{position:absolute;width:14px;height:14px;margin:-7px 0 0 -7px;border:2px solid #ff0;border-radius:50%;box-shadow:0 0 0 2px #000}
 .compare{display:grid;grid-template-columns:repeat(auto-fit,minmax(200px,1fr));gap:8px;margin:6px 0}.compare img{width:100%}
 .slider{position:relative;max-width:640px}.slider img{display:block;width:100%}.slider .top{position:absolute;inset:0;clip-path:inset(0 50% 0 0)}
 .slider input{width:100%}video{width:640px;max-width:100%;height:auto;background:#000}th.sortable{cursor:pointer}th.sortable:after{content:" \2195";color:var(--soft)}
@@ -111,33 +72,33 @@ document.body.dataset.overflowX=document.documentElement.scrollWidth>window.inne
         cell("expectations failed", std::to_string(run.Failed()), run.Failed() > 0 ? "fail" : "");
         cell("window", std::to_string(run.width) + "x" + std::to_string(run.height));
         cell("seconds", Number(run.seconds, "%.2f"));
-        h += "</div><p>Backend: <code>" + Escape(run.backend) + "</code>, MSAA " + std::to_string(run.msaa) +
-             ", started " + Escape(run.timestamp) + ".</p>";
+        h += "</div><p>Backend: <code>" + HtmlText(run.backend) + "</code>, MSAA " + std::to_string(run.msaa) +
+             ", started " + HtmlText(run.timestamp) + ".</p>";
         if (!run.msaaNote.empty()) {
-            h += "<p id=\"msaa-note\">MSAA: " + Escape(run.msaaNote) + ".</p>";
+            h += "<p id=\"msaa-note\">MSAA: " + HtmlText(run.msaaNote) + ".</p>";
         }
         if (!run.video.empty()) {
             std::string poster;
             for (const RecordedCapture& c : run.captures) {
                 if (!c.pickmap) {
-                    poster = " poster=\"" + Url(c.name) + "\"";
+                    poster = " poster=\"" + HtmlUrl(c.name) + "\"";
                     break;
                 }
             }
             h += "<p><video id=\"video\" controls muted playsinline preload=\"metadata\"" + poster + " width=\"" +
-                 std::to_string(run.width) + "\" height=\"" + std::to_string(run.height) + "\" src=\"" + Url(run.video) +
-                 "\"></video><br><a href=\"" + Url(run.video) + "\">" + Escape(run.video) + "</a></p>";
+                 std::to_string(run.width) + "\" height=\"" + std::to_string(run.height) + "\" src=\"" + HtmlUrl(run.video) +
+                 "\"></video><br><a href=\"" + HtmlUrl(run.video) + "\">" + HtmlText(run.video) + "</a></p>";
         }
         h += "</section>";
     }
 
     void ScriptListing(std::string& h, const RunRecord& run) {
-        h += "<section id=\"script\"><h2>Script <code>" + Escape(run.scriptFile) + "</code></h2><ol class=\"script\">";
+        h += "<section id=\"script\"><h2>Script <code>" + HtmlText(run.scriptFile) + "</code></h2><ol class=\"script\">";
         for (std::size_t i = 0; i < run.scriptLines.size(); ++i) {
             const std::int64_t frame = i < run.lineFrame.size() ? run.lineFrame[i] : -1;
             h += "<li id=\"line-" + std::to_string(i + 1) + "\">";
             if (frame >= 0) h += FrameLink(frame);
-            h += Escape(run.scriptLines[i]) + "</li>";
+            h += HtmlText(run.scriptLines[i]) + "</li>";
         }
         h += "</ol></section>";
     }
@@ -159,7 +120,7 @@ document.body.dataset.overflowX=document.documentElement.scrollWidth>window.inne
             h += "</td><td class=\"num\">" + std::to_string(rays.count(frame) ? rays[frame] : 0) + "</td><td>";
             if (const auto shots = captures.find(frame); shots != captures.end()) {
                 for (const std::size_t c : shots->second) {
-                    h += "<a href=\"#capture-" + std::to_string(c) + "\">" + Escape(run.captures[c].name) + "</a> ";
+                    h += "<a href=\"#capture-" + std::to_string(c) + "\">" + HtmlText(run.captures[c].name) + "</a> ";
                 }
             }
             h += "</td></tr>";
@@ -171,15 +132,15 @@ document.body.dataset.overflowX=document.documentElement.scrollWidth>window.inne
         h += "<section id=\"pictures\"><h2>Pictures</h2><div class=\"strip\">";
         for (std::size_t c = 0; c < run.captures.size(); ++c) {
             const RecordedCapture& shot = run.captures[c];
-            h += "<figure class=\"capture\" id=\"capture-" + std::to_string(c) + "\" data-name=\"" + Escape(shot.name) +
-                 "\"><a class=\"shot\" href=\"" + Url(shot.name) + "\"><img src=\"" + Url(shot.name) + "\" alt=\"" +
-                 Escape(shot.name) + "\" width=\"" + std::to_string(run.width) + "\" height=\"" +
+            h += "<figure class=\"capture\" id=\"capture-" + std::to_string(c) + "\" data-name=\"" + HtmlText(shot.name) +
+                 "\"><a class=\"shot\" href=\"" + HtmlUrl(shot.name) + "\"><img src=\"" + HtmlUrl(shot.name) + "\" alt=\"" +
+                 HtmlText(shot.name) + "\" width=\"" + std::to_string(run.width) + "\" height=\"" +
                  std::to_string(run.height) + "\">";
             for (const NCL::Maths::Vector2& p : shot.clicks) {
                 h += "<span class=\"click\" title=\"click at " + Number(p.x) + ", " + Number(p.y) + "\" style=\"left:" +
                      Number(100.0 * p.x / run.width) + "%;top:" + Number(100.0 * p.y / run.height) + "%\"></span>";
             }
-            h += "</a><figcaption><b>" + Escape(shot.name) + "</b> " + (shot.pickmap ? "pick map" : "screenshot") +
+            h += "</a><figcaption><b>" + HtmlText(shot.name) + "</b> " + (shot.pickmap ? "pick map" : "screenshot") +
                  ", " + LineLink(shot.line) + ", " + FrameLink(shot.frame) + "</figcaption></figure>";
         }
         h += "</div></section>";
@@ -194,18 +155,18 @@ document.body.dataset.overflowX=document.documentElement.scrollWidth>window.inne
             const char* result = e.passed ? "pass" : "fail";
             h += std::string("<tr class=\"expect ") + result + "\" id=\"expect-line-" + std::to_string(e.line) +
                  "\"><td class=\"num\" data-sort=\"" + std::to_string(e.line) + "\">" + LineLink(e.line) +
-                 "</td><td><code>" + Escape(e.text) + "</code></td><td class=\"" + result + "\">" + result +
-                 "</td><td>" + Escape(e.why);
+                 "</td><td><code>" + HtmlText(e.text) + "</code></td><td class=\"" + result + "\">" + result +
+                 "</td><td>" + HtmlText(e.why);
             if (e.pictures.size() >= 2) {
                 const std::string& actual = e.pictures[0];
                 const std::string& expected = e.pictures[1];
                 h += "<div class=\"compare\">";
                 for (const std::string& p : e.pictures) {
-                    h += "<figure><a href=\"" + Url(p) + "\"><img src=\"" + Url(p) + "\" alt=\"" + Escape(p) +
-                         "\"></a><figcaption>" + Escape(p) + "</figcaption></figure>";
+                    h += "<figure><a href=\"" + HtmlUrl(p) + "\"><img src=\"" + HtmlUrl(p) + "\" alt=\"" + HtmlText(p) +
+                         "\"></a><figcaption>" + HtmlText(p) + "</figcaption></figure>";
                 }
-                h += "</div><div class=\"slider\"><img src=\"" + Url(expected) + "\" alt=\"expected\"><img class=\"top\" src=\"" +
-                     Url(actual) + "\" alt=\"actual\"><input type=\"range\" min=\"0\" max=\"100\" value=\"50\" "
+                h += "</div><div class=\"slider\"><img src=\"" + HtmlUrl(expected) + "\" alt=\"expected\"><img class=\"top\" src=\"" +
+                     HtmlUrl(actual) + "\" alt=\"actual\"><input type=\"range\" min=\"0\" max=\"100\" value=\"50\" "
                      "aria-label=\"actual (left) against expected (right)\"></div>";
             }
             h += "</td><td class=\"num\">" + FrameLink(e.frame) + "</td><td class=\"num\">" +
@@ -225,7 +186,7 @@ document.body.dataset.overflowX=document.documentElement.scrollWidth>window.inne
             h += "<tr class=\"ray\"><td class=\"num\">" + std::to_string(r.frame) + "</td><td>" +
                  RayEventSourceName(r.source) + "</td><td>" +
                  (mouse ? Number(r.mousePixel.x) + ", " + Number(r.mousePixel.y) : std::string("-")) + "</td><td>" +
-                 (r.hit ? Escape(r.objectName) : std::string("<i>miss</i>")) + "</td><td class=\"num\">" +
+                 (r.hit ? HtmlText(r.objectName) : std::string("<i>miss</i>")) + "</td><td class=\"num\">" +
                  (r.hit ? Number(r.collision.rayDistance, "%.6g") : std::string("")) + "</td><td><code>" + Hex(r.layerMask) + "</code></td><td><code>" + Number(o.x) + " " +
                  Number(o.y) + " " + Number(o.z) + "</code></td><td><code>" + Number(d.x) + " " + Number(d.y) + " " +
                  Number(d.z) + "</code></td></tr>";
@@ -240,8 +201,8 @@ std::string NCL::CSC8503::ReportHtml(const RunRecord& run) {
     h.reserve(16384 + run.rays.size() * 400);
     h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><meta name=\"viewport\" "
          "content=\"width=device-width, initial-scale=1\"><title>" +
-         Escape(title) + ": csc8503-demo report</title><style>" + Style + "</style></head><body>";
-    h += "<header><h1>" + Escape(title) + " <span class=\"" + (run.Failed() > 0 ? "fail" : "pass") + "\">" +
+         HtmlText(title) + ": csc8503-demo report</title><style>" + HtmlBaseStyle + Style + "</style></head><body>";
+    h += "<header><h1>" + HtmlText(title) + " <span class=\"" + (run.Failed() > 0 ? "fail" : "pass") + "\">" +
          (run.Failed() > 0 ? "failed" : "passed") + "</span></h1><nav><a href=\"#summary\">summary</a> &middot; "
          "<a href=\"#pictures\">pictures</a> &middot; <a href=\"#expectations\">expectations</a> &middot; "
          "<a href=\"#script\">script</a> &middot; <a href=\"#timeline\">frames</a> &middot; <a href=\"#rays\">rays</a>"

@@ -21,7 +21,7 @@ add_library(CSC8503Grader STATIC
 )
 target_include_directories(CSC8503Grader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(CSC8503Grader PUBLIC CSC8503ExerciseSupport
-    PRIVATE nlohmann_json::nlohmann_json pugixml ncl_warnings)
+    PRIVATE CSC8503Text nlohmann_json::nlohmann_json pugixml ncl_warnings)
 
 # main() and its command line, for every grader; the folder comes from ncl_add_grader.
 add_library(CSC8503GraderMain STATIC GraderMain.cpp)

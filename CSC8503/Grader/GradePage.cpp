@@ -1,5 +1,7 @@
 #include "GradePage.h"
 
+#include "HtmlText.h"
+
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -12,36 +14,8 @@ namespace NCL::CSC8503::Grader {
     }
 
     namespace {
-        // HTML text and attribute values (the demo's report escapes the same five characters).
-        std::string Esc(const std::string& text) {
-            std::string out;
-            for (const char c : CleanText(text)) {
-                switch (c) {
-                    case '&': out += "&amp;"; break;
-                    case '<': out += "&lt;"; break;
-                    case '>': out += "&gt;"; break;
-                    case '"': out += "&quot;"; break;
-                    case '\'': out += "&#39;"; break;
-                    default: out += c;
-                }
-            }
-            return out;
-        }
-        // A relative URL: bytes outside the unreserved set and '/' percent-encoded.
-        std::string Url(const std::string& name) {
-            static const char* hex = "0123456789ABCDEF";
-            std::string out;
-            for (const unsigned char c : name) {
-                if (std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~' || c == '/') {
-                    out += static_cast<char>(c);
-                } else {
-                    out += '%';
-                    out += hex[c >> 4];
-                    out += hex[c & 15];
-                }
-            }
-            return Esc(out);
-        }
+        // HTML text and attribute values, control characters and malformed UTF-8 made visible.
+        std::string Esc(const std::string& text) { return HtmlText(CleanText(text)); }
         std::string Pct(double v) {
             char t[32];
             std::snprintf(t, sizeof t, "%.3f%%", v);
@@ -53,21 +27,13 @@ namespace NCL::CSC8503::Grader {
             return t;
         }
 
-        // The demo report's palette and layout (ReportPage.cpp), plus the grade's own pieces.
+        // After HtmlBaseStyle: the grade's cases, picture pairs and marks.
         const char* Style = R"(
-:root{--ok:#1b7a35;--bad:#b3261e;--ink:#1d1d1f;--soft:#5f6368;--line:#dadce0}
-*{box-sizing:border-box}body{margin:0;font:15px/1.45 system-ui,sans-serif;color:var(--ink);background:#fafafa}
-header,section{max-width:1240px;margin:0 auto;padding:12px 16px}h1{font-size:22px;margin:8px 0}h2{font-size:18px;margin:18px 0 8px}
-table{border-collapse:collapse;width:100%;background:#fff}th,td{border-bottom:1px solid var(--line);padding:4px 8px;text-align:left;vertical-align:top}
-th{background:#f1f3f4}.wide{overflow-x:auto}.num{text-align:right;font-variant-numeric:tabular-nums}
-.pass{color:var(--ok)}.fail{color:var(--bad)}tr.bad{background:#fdecea}code,pre{font:13px/1.4 ui-monospace,monospace}
+tr.bad{background:#fdecea}
 pre{white-space:pre-wrap;margin:4px 0;background:#fff;border:1px solid var(--line);border-radius:4px;padding:6px}
 .kind{font-size:12px;color:var(--soft);text-transform:uppercase;letter-spacing:.04em}.about{color:var(--soft)}
 dl.case{display:grid;grid-template-columns:max-content 1fr;gap:2px 12px;margin:6px 0}dl.case dt{color:var(--soft)}dl.case dd{margin:0;font:13px/1.4 ui-monospace,monospace;white-space:pre-wrap}
 .pair{display:grid;grid-template-columns:1fr 1fr;gap:8px;margin:8px 0 18px}.click-pair.differs{outline:3px solid var(--bad);outline-offset:4px;border-radius:6px}
-figure{margin:0;background:#fff;border:1px solid var(--line);border-radius:6px;padding:6px}figure .shot{position:relative;display:block}
-figure img{display:block;width:100%;height:auto}figcaption{font-size:13px;color:var(--soft)}
-.click{position:absolute;width:14px;height:14px;margin:-7px 0 0 -7px;border:2px solid #ff0;border-radius:50%;box-shadow:0 0 0 2px #000}
 .mark{position:absolute;width:30px;height:30px;margin:-15px 0 0 -15px;border:3px solid;border-radius:50%}
 .mark.student{border-color:#ff1744;box-shadow:0 0 0 2px #fff}.mark.reference{border-color:#00e676;box-shadow:0 0 0 2px #000}
 .mark.student b{top:22px}.mark b{position:absolute;left:32px;top:-14px;white-space:nowrap;font:bold 12px system-ui;background:#000c;color:#fff;padding:1px 4px;border-radius:3px}
@@ -123,7 +89,7 @@ figure img{display:block;width:100%;height:auto}figcaption{font-size:13px;color:
             const ClickPair::Answer& mine = student ? c.student : c.reference;
             const std::string src = folder + "/" + c.screenshot;
             h += std::string("<figure class=\"") + (student ? "student" : "reference") + "\"><a class=\"shot\" href=\"" +
-                 Url(src) + "\"><img src=\"" + Url(src) + "\" alt=\"" + Esc(src) + "\" width=\"" + std::to_string(p.width) +
+                 HtmlUrl(src) + "\"><img src=\"" + HtmlUrl(src) + "\" alt=\"" + Esc(src) + "\" width=\"" + std::to_string(p.width) +
                  "\" height=\"" + std::to_string(p.height) + "\">";
             h += "<span class=\"click\" title=\"click at " + N(c.x) + ", " + N(c.y) + "\" style=\"left:" +
                  Pct(100.0 * c.x / p.width) + ";top:" + Pct(100.0 * c.y / p.height) + "\"></span>";
@@ -144,8 +110,8 @@ figure img{display:block;width:100%;height:auto}figcaption{font-size:13px;color:
             h += "<section id=\"pictures\"><h2>The tutorial's scene, clicked</h2><p class=\"about\">The same clicks "
                  "with your code (left) and the reference (right); the demo draws each mouse ray. A red frame marks "
                  "a click where your code selected something else; the red ring is your hit point, the green ring "
-                 "the expected one. Full runs: <a href=\"" + Url(p.studentFolder + "/report.html") +
-                 "\">your demo's report</a>, <a href=\"" + Url(p.referenceFolder + "/report.html") +
+                 "the expected one. Full runs: <a href=\"" + HtmlUrl(p.studentFolder + "/report.html") +
+                 "\">your demo's report</a>, <a href=\"" + HtmlUrl(p.referenceFolder + "/report.html") +
                  "\">the reference's</a>.</p>";
             if (!p.problem.empty()) h += "<p class=\"fail\">" + Esc(p.problem) + "</p>";
             std::vector<const ClickPair*> order;  // the clicks that differ first
@@ -174,7 +140,7 @@ figure img{display:block;width:100%;height:auto}figcaption{font-size:13px;color:
         const bool pass = g.RequiredPassed();
         h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><meta name=\"viewport\" "
              "content=\"width=device-width, initial-scale=1\"><title>Grade: " + Esc(g.studentDir) +
-             "</title><style>" + Style + "</style></head><body>";
+             "</title><style>" + HtmlBaseStyle + Style + "</style></head><body>";
         h += "<header><h1>Raycasting tutorial: grade <span class=\"" + std::string(pass ? "pass" : "fail") + "\">" +
              (pass ? "required sections pass" : "required sections fail") + "</span></h1><p><code>" + Esc(g.studentDir) +
              "</code>, exit code " + std::to_string(static_cast<int>(g.Exit())) + ".</p><nav><a href=\"#summary\">summary</a>";
