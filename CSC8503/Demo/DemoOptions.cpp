@@ -45,6 +45,11 @@ std::optional<ExitCode> NCL::CSC8503::ParseDemoOptions(int argc, char** argv, De
         ->check(CLI::Range(1, Rendering::MaxVideoFps));
     app.add_option("--video-encoder", out.videoEncoder,
                    "libavcodec encoder for --video (default: libx264, libvpx-vp9 or gif by the extension)");
+    app.add_option("--video-pace", out.videoPace,
+                   "real: the script's frames at --video-fps; hold: each screenshot also held 1 s, each click 0.5 s; "
+                   "auto: hold for a script under 10 s")
+        ->check(CLI::IsMember({"auto", "real", "hold"}))
+        ->capture_default_str();
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

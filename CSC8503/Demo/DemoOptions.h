@@ -3,7 +3,7 @@
 //   csc8503-demo [SCRIPT] [--out DIR] [--gl auto|egl-device|egl-surfaceless|osmesa] [--size WxH]
 //                [--dump-scene FILE] [--assets DIR] [--msaa 1|4] [--no-shader-cache]
 //                [--report] [--junit NAME.xml] [--video NAME.mp4|.webm|.gif] [--video-fps N]
-//                [--video-encoder NAME]
+//                [--video-encoder NAME] [--video-pace auto|real|hold]
 #include "ExitCode.h"
 
 #include <optional>
@@ -29,10 +29,16 @@ namespace NCL::CSC8503 {
         std::string video;           // --video NAME inside --out (Plugins/Video); empty: none
         int videoFps = 60;           // --video-fps, 1..240
         std::string videoEncoder;    // --video-encoder: a libavcodec encoder name; empty: the format's
+        // --video-pace: "real" one video frame per script frame; "hold" also keeps each screenshot
+        // on screen for VideoHoldSeconds (a click's frame for half that); "auto" holds when the
+        // script runs under VideoShortSeconds.
+        std::string videoPace = "auto";
         bool stdoutClosed = false;   // set by main when fd 1 was closed at start (reported, exit 4)
     };
 
     inline constexpr const char* ReportName = "report.html";
+    inline constexpr double VideoHoldSeconds = 1.0;
+    inline constexpr double VideoShortSeconds = 10.0;
 
     // Parses argv into `out`. Returns std::nullopt to go on, else the exit code to stop with
     // (Success after --help).

@@ -29,7 +29,10 @@ namespace NCL::CSC8503 {
         // Starts the video in `out` (its encoder opened, its header written); the exit code on failure.
         std::optional<ExitCode> OpenVideo(Rendering::OutputFolder& out, int width, int height);
         bool WantsEveryFrame() const { return video != nullptr; }
-        Rendering::Status AddFrame(const Rendering::Image& frame) { return video->AddFrame(frame); }
+        // `periods`: how many frame periods of the video it stays on screen.
+        Rendering::Status AddFrame(const Rendering::Image& frame, std::int64_t periods = 1) {
+            return video->AddFrame(frame, periods);
+        }
 
         RunRecord& Record() { return record; }
 

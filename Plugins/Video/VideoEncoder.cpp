@@ -11,6 +11,7 @@ extern "C" {
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -234,7 +235,7 @@ namespace NCL::Rendering {
         return Status::Ok();
     }
 
-    Status VideoEncoder::AddFrame(const Image& image) {
+    Status VideoEncoder::AddFrame(const Image& image, std::int64_t periods) {
         State& s = *state;
         if (image.width != s.width || image.height != s.height) {
             return Status::Error(s.file->Shown() + ": frame is " + std::to_string(image.width) + "x" +
@@ -248,10 +249,13 @@ namespace NCL::Rendering {
         const std::uint8_t* source[1] = {image.rgba.data()};
         const int stride[1] = {static_cast<int>(image.RowBytes())};
         sws_scale(s.scaler, source, stride, 0, s.height, s.frame->data, s.frame->linesize);
-        s.frame->pts = frames;
+        periods = std::max<std::int64_t>(periods, 1);
+        s.frame->pts = nextPts;
         if (const int r = avcodec_send_frame(s.codec, s.frame); r < 0) {
             return s.Error("cannot encode frame " + std::to_string(frames), r, failure);
         }
+        periodsAt[nextPts] = periods;
+        nextPts += periods;
         ++frames;
         return Drain(false);
     }
@@ -266,6 +270,10 @@ namespace NCL::Rendering {
             }
             if (r < 0) {
                 return s.Error("the encoder failed", r, failure);
+            }
+            if (const auto it = periodsAt.find(s.packet->pts); it != periodsAt.end()) {
+                s.packet->duration = it->second;  // a held frame lasts until the next one starts
+                periodsAt.erase(it);
             }
             av_packet_rescale_ts(s.packet, s.codec->time_base, s.stream->time_base);
             s.packet->stream_index = s.stream->index;

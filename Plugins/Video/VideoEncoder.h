@@ -9,13 +9,15 @@
 //   video->Finish(); file.Commit();            // the name appears only now, whole
 //
 // Writes through the PendingFile's descriptor, never by path; RGBA is converted by libswscale
-// (BT.601, limited range); frame i is shown at i / fps.
+// (BT.601, limited range); a frame is shown for the periods (1 / fps each) it is given, one by
+// default, from where the frame before it ends.
 #include "Image.h"
 #include "OutputFolder.h"
 #include "Status.h"
 #include "VideoFormat.h"
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -47,12 +49,14 @@ namespace NCL::Rendering {
         static Status Open(PendingFile& file, const VideoFormat& format, const VideoSettings& settings,
                            std::unique_ptr<VideoEncoder>& out, Failure& failure);
 
-        // Encodes one frame; it must have the settings' size.
-        Status AddFrame(const Image& frame);
+        // Encodes one frame, shown for `periods` >= 1 frame periods; it must have the settings' size.
+        Status AddFrame(const Image& frame, std::int64_t periods = 1);
         // Flushes the encoder and writes the trailer; the caller then commits the file.
         Status Finish();
 
         std::int64_t Frames() const { return frames; }
+        // The video's length in frame periods (Frames() when every frame had one).
+        std::int64_t Periods() const { return nextPts; }
         // The encoder actually used ("libx264").
         const std::string& EncoderName() const { return encoderName; }
 
@@ -63,6 +67,8 @@ namespace NCL::Rendering {
 
         std::unique_ptr<State> state;
         std::int64_t frames = 0;
+        std::int64_t nextPts = 0;
+        std::map<std::int64_t, std::int64_t> periodsAt;  // pts -> periods, until its packet is written
         std::string encoderName;
     };
 

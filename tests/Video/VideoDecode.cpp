@@ -57,6 +57,7 @@ namespace VideoDecode {
                 const int strides[1] = {static_cast<int>(image.RowBytes())};
                 sws_scale(scaler, frame->data, frame->linesize, 0, frame->height, planes, strides);
                 d.frames.push_back(std::move(image));
+                d.seconds.push_back(static_cast<double>(frame->best_effort_timestamp) * av_q2d(stream->time_base));
             }
         };
         while (av_read_frame(format, packet) >= 0) {

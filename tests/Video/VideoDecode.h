@@ -14,6 +14,7 @@ namespace VideoDecode {
         int height = 0;
         double fps = 0.0;    // the stream's frame rate (r_frame_rate)
         std::vector<NCL::Rendering::Image> frames;
+        std::vector<double> seconds;  // each frame's presentation time (best-effort timestamp)
     };
     Decoded DecodeVideo(const std::string& path);
     // Peak signal-to-noise ratio over R, G and B, in dB (alpha ignored); infinity when equal.

@@ -38,7 +38,7 @@ namespace VideoDemoTests {
         const std::string ext = GetParam();
         const fs::path out = fs::path(NCL_TEST_OUTPUT_DIR) / ("demo-video" + ext.substr(1));
         fs::remove_all(out);
-        ASSERT_EQ(RunDemo(out, "--video run" + ext), 1) << "see " << out.string() << ".log (two expects fail on purpose)";
+        ASSERT_EQ(RunDemo(out, "--video run" + ext + " --video-pace real"), 1) << "see " << out.string() << ".log (two expects fail on purpose)";
         const VideoDecode::Decoded d = VideoDecode::DecodeVideo((out / ("run" + ext)).string());
         ASSERT_TRUE(d.error.empty()) << d.error;
         EXPECT_EQ(d.width, 640);
@@ -70,11 +70,38 @@ namespace VideoDemoTests {
     TEST(DemoVideo, VideoFpsSetsTheRate) {
         const fs::path out = fs::path(NCL_TEST_OUTPUT_DIR) / "demo-video-fps";
         fs::remove_all(out);
-        ASSERT_EQ(RunDemo(out, "--video run.mp4 --video-fps 24"), 1);
+        ASSERT_EQ(RunDemo(out, "--video run.mp4 --video-fps 24 --video-pace real"), 1);
         const VideoDecode::Decoded d = VideoDecode::DecodeVideo((out / "run.mp4").string());
         ASSERT_TRUE(d.error.empty()) << d.error;
         EXPECT_NEAR(d.fps, 24.0, 0.01);
         EXPECT_EQ(static_cast<int>(d.frames.size()), RunFrames);
     }
+
+    class DemoVideoHold : public ::testing::TestWithParam<const char*> {};
+
+    TEST_P(DemoVideoHold, ShortScript_HoldsEachScreenshotASecond) {
+        // report-run.txt is 8 frames (0.13 s): --video-pace auto holds. Screenshots in frames 0, 2
+        // and 4 (2 and 4 also clicks) last 60 periods of 1/60 s, the others one: frame starts
+        // 0, 60, 61, 121, 122, 182, 183, 184 periods. Matroska keeps milliseconds: 1 ms allowed.
+        const std::string ext = GetParam();
+        const fs::path out = fs::path(NCL_TEST_OUTPUT_DIR) / ("demo-video-hold" + ext.substr(1));
+        fs::remove_all(out);
+        ASSERT_EQ(RunDemo(out, "--video run" + ext), 1) << "see " << out.string() << ".log";
+        const VideoDecode::Decoded d = VideoDecode::DecodeVideo((out / ("run" + ext)).string());
+        ASSERT_TRUE(d.error.empty()) << d.error;
+        ASSERT_EQ(static_cast<int>(d.frames.size()), RunFrames);
+        const int starts[RunFrames] = {0, 60, 61, 121, 122, 182, 183, 184};
+        for (int i = 0; i < RunFrames; ++i) {
+            EXPECT_NEAR(d.seconds[static_cast<std::size_t>(i)], starts[i] / 60.0, 0.0011) << "frame " << i;
+        }
+        // The held frames are still the screenshots.
+        for (const auto& [name, frame] : Screenshots) {
+            Image shot;
+            ASSERT_TRUE(ReadImage(out / name, shot));
+            EXPECT_GE(VideoDecode::Psnr(d.frames[static_cast<std::size_t>(frame)], shot), 35.0) << name;
+        }
+    }
+    INSTANTIATE_TEST_SUITE_P(Video, DemoVideoHold, ::testing::Values(".mp4", ".webm"),
+                             [](const auto& info) { return std::string(info.param + 1); });
     #endif
 }  // namespace VideoDemoTests

@@ -113,6 +113,7 @@ namespace NCL::CSC8503 {
         std::vector<Maths::Vector2> frameClicks;  // the clicks of the current frame
         int frameNumber = 0;               // the current frame's TutorialGame::GetFrame()
         bool imageIsFrame = false;         // `image` holds the current frame's picture
+        bool videoHolds = false;           // the video holds screenshots and clicks (--video-pace)
         std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
         Rendering::Image image;
         int width = 0;

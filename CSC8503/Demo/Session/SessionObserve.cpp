@@ -6,6 +6,8 @@
 #include "PNGWriter.h"
 #include "PictureChecks.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <type_traits>
 
@@ -23,7 +25,16 @@ std::optional<ExitCode> DemoSession::EncodeFrame(const InputState& input, bool& 
             return Fail(ExitCode::BadEnvironment, "--video: frame " + std::to_string(frameNumber) + ": " + s.Message());
         }
     }
-    if (Status s = writers.AddFrame(image); !s) {
+    std::int64_t periods = 1;
+    if (videoHolds) {
+        const auto& captures = writers.Record().captures;
+        const bool shot = std::any_of(captures.rbegin(), captures.rend(), [&](const RecordedCapture& c) {
+            return c.frame == frameNumber && !c.pickmap;
+        });
+        const double hold = shot ? VideoHoldSeconds : !frameClicks.empty() ? VideoHoldSeconds / 2.0 : 0.0;
+        periods = std::max<std::int64_t>(1, std::llround(hold * options.videoFps));
+    }
+    if (Status s = writers.AddFrame(image, periods); !s) {
         return Fail(ExitCode::IOFailure, "--video: " + s.Message());
     }
     return std::nullopt;

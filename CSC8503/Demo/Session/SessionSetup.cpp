@@ -73,6 +73,10 @@ std::optional<ExitCode> DemoSession::Start() {
     }
     runner = std::make_unique<ScriptRunner>(std::move(parsed.script));
     const Script& script = runner->GetScript();
+    // The script runs at 60 frames a second of game time.
+    videoHolds = !options.video.empty() &&
+                 (options.videoPace == "hold" ||
+                  (options.videoPace == "auto" && static_cast<double>(runner->TotalFrames()) < VideoShortSeconds * 60.0));
 
     std::error_code existsError;
     createdOut = !fs::exists(fs::symlink_status(options.outDir, existsError));
