@@ -66,3 +66,9 @@ endforeach()
 
 add_test(NAME Grader.EveryCheckFails COMMAND ${Python3_EXECUTABLE} ${check} table ${out} ${PROJECT_SOURCE_DIR})
 set_tests_properties(Grader.EveryCheckFails PROPERTIES FIXTURES_REQUIRED grader-runs TIMEOUT 60)
+
+# Grade pages read back in headless chromium against their grade.json (check_grade_page.py):
+# one with a sanitizer report full of '<' and '&', the stubs' and one wrong solution's.
+add_test(NAME Grader.PageOpensInBrowser COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_grade_page.py
+                                        ${out} ${CMAKE_CURRENT_BINARY_DIR}/browser overflow template first-hit)
+set_tests_properties(Grader.PageOpensInBrowser PROPERTIES FIXTURES_REQUIRED grader-runs TIMEOUT 300)

@@ -66,7 +66,8 @@ class Dom(html.parser.HTMLParser):
         return [a for t, a, _ in self.elements if t == tag and cls in a.get("class", "").split()]
 
 
-def chromium(args, profile):
+def chromium(args, profile, with_log=False):
+    """Chromium's stdout for ARGS in a fresh PROFILE; with_log: (stdout, its log on stderr)."""
     shutil.rmtree(profile, ignore_errors=True)
     exe = shutil.which("chromium") or shutil.which("chromium-browser")
     if not exe:
@@ -75,7 +76,8 @@ def chromium(args, profile):
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=180)
     if r.returncode != 0:
         fail("chromium exited %d: %s" % (r.returncode, r.stderr.decode(errors="replace")[-2000:]))
-    return r.stdout.decode("utf-8", errors="replace")
+    out = r.stdout.decode("utf-8", errors="replace")
+    return (out, r.stderr.decode("utf-8", errors="replace")) if with_log else out
 
 
 def page_requests(net_log):
