@@ -5,13 +5,13 @@
 //                [--video NAME.mp4|.webm|.gif] [--video-fps N] [--video-encoder NAME]
 // Per screenshot it prints the file written; at the end a summary line (and, with --report,
 // the report's path). Exit codes: DemoOptions.h.
+#include "DemoMessages.h"
 #include "DemoOptions.h"
 #include "DemoRun.h"
 
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <exception>
 #include <filesystem>
 
@@ -40,9 +40,9 @@ int main(int argc, char** argv) {
     try {
         return NCL::CSC8503::ExitStatus(NCL::CSC8503::RunDemo(options));
     } catch (const std::filesystem::filesystem_error& e) {
-        std::fprintf(stderr, "csc8503-demo: %s\n", e.what());
+        NCL::CSC8503::SayError("csc8503-demo: %s\n", e.what());
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "csc8503-demo: unexpected failure: %s\n", e.what());
+        NCL::CSC8503::SayError("csc8503-demo: unexpected failure: %s\n", e.what());
     }
     return NCL::CSC8503::ExitStatus(NCL::CSC8503::ExitCode::IOFailure);
 }

@@ -1,5 +1,6 @@
 #include "DemoOptions.h"
 
+#include "DemoMessages.h"
 #include "ScriptOutputNames.h"
 #include "VideoFormat.h"
 
@@ -7,6 +8,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 #include <regex>
 
@@ -53,63 +55,67 @@ std::optional<ExitCode> NCL::CSC8503::ParseDemoOptions(int argc, char** argv, De
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e);
+        // CLI11's messages quote the arguments: its error text goes out escaped, as every line.
+        std::ostringstream help, error;
+        const int code = app.exit(e, help, error);
+        std::fputs(help.str().c_str(), stdout);
+        SayError("%s", error.str().c_str());
         return code == 0 ? ExitCode::Success : ExitCode::BadUsage;
     }
     if (script->count() > 0 && out.script.empty()) {
-        std::fprintf(stderr, "script: the script argument is empty; give a file name, or none for the default script\n");
+        SayError("script: the script argument is empty; give a file name, or none for the default script\n");
         return ExitCode::BadUsage;
     }
     if (out.outDir.empty()) {
-        std::fprintf(stderr, "--out: the output folder name is empty\n");
+        SayError("--out: the output folder name is empty\n");
         return ExitCode::BadUsage;
     }
     if (app.count("--scene") > 0 && out.scene.empty()) {
-        std::fprintf(stderr, "--scene: the scene file name is empty; give a file, or leave --scene out for the default world\n");
+        SayError("--scene: the scene file name is empty; give a file, or leave --scene out for the default world\n");
         return ExitCode::BadUsage;
     }
     if (!out.junit.empty()) {
         if (const std::string why = CheckOutputName(out.junit, ".xml"); !why.empty()) {
-            std::fprintf(stderr, "--junit: name '%s' %s (it is written inside --out)\n", out.junit.c_str(), why.c_str());
+            SayError("--junit: name '%s' %s (it is written inside --out)\n", out.junit.c_str(), why.c_str());
             return ExitCode::BadUsage;
         }
     }
     if (!out.video.empty()) {
         const Rendering::VideoFormat* format = Rendering::VideoFormatFor(out.video);
         if (!format) {
-            std::fprintf(stderr, "--video: '%s' has an unknown video extension; use %s\n", out.video.c_str(),
-                         Rendering::KnownVideoFormats().c_str());
+            SayError("--video: '%s' has an unknown video extension; use %s\n", out.video.c_str(),
+                     Rendering::KnownVideoFormats().c_str());
             return ExitCode::BadUsage;
         }
         if (const std::string why = CheckOutputName(out.video, format->extension); !why.empty()) {
-            std::fprintf(stderr, "--video: name '%s' %s (it is written inside --out)\n", out.video.c_str(), why.c_str());
+            SayError("--video: name '%s' %s (it is written inside --out)\n", out.video.c_str(), why.c_str());
             return ExitCode::BadUsage;
         }
     } else if (!out.videoEncoder.empty()) {
-        std::fprintf(stderr, "--video-encoder: given without --video\n");
+        SayError("--video-encoder: given without --video\n");
         return ExitCode::BadUsage;
     }
     if (msaa != "1" && msaa != "4") {
-        std::fprintf(stderr, "--msaa: '%s' is not allowed; use 1 (no multisampling) or 4\n", msaa.c_str());
+        SayError("--msaa: '%s' is not allowed; use 1 (no multisampling) or 4\n", msaa.c_str());
         return ExitCode::BadUsage;
     }
     out.msaa = msaa == "1" ? 1 : 4;
     out.msaaGiven = msaaOption->count() > 0;
     if (out.updateGoldens && std::getenv("CI") && std::string(std::getenv("CI")) == "true") {
-        std::fprintf(stderr, "--update-goldens is refused under CI=true: CI compares goldens and never rewrites them\n");
+        SayError("--update-goldens is refused under CI=true: CI compares goldens and never rewrites them\n");
         return ExitCode::BadUsage;
     }
     if (!size.empty()) {
         static const std::regex sizePattern("([0-9]{1,5})x([0-9]{1,5})");
         std::smatch m;
         if (!std::regex_match(size, m, sizePattern)) {
-            std::fprintf(stderr, "--size: '%s' is not WIDTHxHEIGHT (e.g. 1280x720)\n", size.c_str());
+            SayError("--size: '%s' is not WIDTHxHEIGHT (e.g. 1280x720)\n", size.c_str());
             return ExitCode::BadUsage;
         }
         out.width = std::stoi(m[1]);
         out.height = std::stoi(m[2]);
         if (out.width < 1 || out.height < 1 || out.width > 16384 || out.height > 16384) {
-            std::fprintf(stderr, "--size: %dx%d is outside 1x1..16384x16384\n", out.width, out.height);
+            SayError("--size: %dx%d is outside 1x1..16384x16384\n", out.width, out.height);
             return ExitCode::BadUsage;
         }
         out.sizeGiven = true;

@@ -1,12 +1,12 @@
 #include "RunWriters.h"
 
+#include "DemoMessages.h"
 #include "JUnitReport.h"
 #include "ReportPage.h"
 #include "VideoFormat.h"
 
 #include <unistd.h>
 
-#include <cstdio>
 
 using namespace NCL::CSC8503;
 using namespace NCL::Rendering;
@@ -25,11 +25,11 @@ std::optional<ExitCode> RunWriters::CheckVideo(int width, int height) const {
     }
     const VideoFormat& format = *VideoFormatFor(options.video);  // ParseDemoOptions checked the extension
     if (const std::string why = CheckVideoSize(format, width, height); !why.empty()) {
-        std::fprintf(stderr, "--video: '%s': %s\n", options.video.c_str(), why.c_str());
+        SayError("--video: '%s': %s\n", options.video.c_str(), why.c_str());
         return ExitCode::BadUsage;
     }
     if (const std::string why = FindVideoEncoder(format, options.videoEncoder); !why.empty()) {
-        std::fprintf(stderr, "--video: '%s': %s\n", options.video.c_str(), why.c_str());
+        SayError("--video: '%s': %s\n", options.video.c_str(), why.c_str());
         return ExitCode::BadEnvironment;
     }
     return std::nullopt;
@@ -40,7 +40,7 @@ std::optional<ExitCode> RunWriters::OpenVideo(OutputFolder& out, int width, int 
         return std::nullopt;
     }
     if (Status s = out.BeginFile(options.video, videoFile); !s) {
-        std::fprintf(stderr, "--video: %s\n", s.Message().c_str());
+        SayError("--video: %s\n", s.Message().c_str());
         return ExitCode::IOFailure;
     }
     VideoSettings settings;
@@ -51,7 +51,7 @@ std::optional<ExitCode> RunWriters::OpenVideo(OutputFolder& out, int width, int 
     VideoEncoder::Failure failure = VideoEncoder::Failure::None;
     if (Status s = VideoEncoder::Open(videoFile, *VideoFormatFor(options.video), settings, video, failure); !s) {
         videoFile.Discard();
-        std::fprintf(stderr, "--video: %s\n", s.Message().c_str());
+        SayError("--video: %s\n", s.Message().c_str());
         return failure == VideoEncoder::Failure::Write ? ExitCode::IOFailure : ExitCode::BadEnvironment;
     }
     record.video = options.video;

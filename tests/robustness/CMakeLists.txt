@@ -28,7 +28,8 @@ set(NCL_ROBUSTNESS_CASES
     OutEmpty MsaaNotAllowed EmptyScriptArgument OutDanglingSymlink ClickAtWidth ExpectQuotesBoth NoShaderCache FramebufferTooBig
     VideoUnknownExtension VideoHugeWindow VideoOddSize VideoNoEncoder VideoUnwritable VideoSizeLimit JUnitBadName
     ReportOwnOutput ReportAfterFailedExpect VideoStoppedBySignal ProgressOnTerminal
-    InputSpecialFiles StopWhileLoading InputDeepNesting InputNamesNotText FailurePicturesPlanned InputSmallOnes)
+    InputSpecialFiles StopWhileLoading InputDeepNesting InputNamesNotText FailurePicturesPlanned InputSmallOnes
+    ArgumentsNotText)
 foreach(case ${NCL_ROBUSTNESS_CASES})
     add_test(NAME Robustness.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_cases.sh ${case})
     set_tests_properties(Robustness.${case} PROPERTIES

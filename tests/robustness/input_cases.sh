@@ -124,6 +124,19 @@ print(json.dumps({'objects': [{'name': 'o%d' % i, 'volume': {'type': 'Sphere', '
 expect image $name
 " --update-goldens
         [ -f "$name" ] || fail "the golden was not written" ;;
+    ArgumentsNotText)
+        # Command-line arguments holding an escape sequence and a byte that is not UTF-8 reach the
+        # terminal as escapes, in the demo's own messages and in the option parser's.
+        printf '%s' "$shot" >script.txt
+        bad=$(printf '\033[2J\377')
+        for a in "--size=$bad" "--junit=a$bad.xml" "--video=v$bad.mp4" "--msaa=$bad" "--gl=$bad" "--video-fps=$bad" "--x$bad"; do
+            run 2 '\x1b[2J\xff' script.txt --out out "$a"
+            ! LC_ALL=C grep -q $'[\033\377]' log || fail "a raw escape or 0xFF byte reached the terminal ($a)"
+            no_output
+        done
+        run 3 "FFmpeg has no video encoder 'x\x1b[2J\xff'" script.txt --out out --video v.mp4 "--video-encoder=x$bad"
+        ! LC_ALL=C grep -q $'[\033\377]' log || fail "a raw escape or 0xFF byte reached the terminal"
+        no_output ;;
     *) fail "unknown case $case_name" ;;
 esac
 exit 0
