@@ -12,10 +12,18 @@ using namespace NCL::CSC8503;
 namespace fs = std::filesystem;
 
 std::optional<ExitCode> NCL::CSC8503::LoadDemoScene(const DemoOptions& options, const fs::path& assets,
-                                std::shared_ptr<const SceneDescription>& scene) {
+                                std::shared_ptr<const SceneDescription>& scene,
+                                const std::function<std::optional<ExitCode>()>& stopped) {
     const bool given = !options.scene.empty();
     const fs::path path = given ? fs::path(options.scene) : (assets / "Scenes" / "default.json").lexically_normal();
-    SceneLoadResult loaded = LoadSceneFile(path);
+    std::optional<ExitCode> stop;
+    SceneLoadResult loaded = LoadSceneFile(path, [&] {
+        stop = stopped ? stopped() : std::nullopt;
+        return stop.has_value();
+    });
+    if (loaded.stopped) {
+        return stop;
+    }
     if (!loaded.Ok()) {
         SayError("%s\n", loaded.error.c_str());
         return given ? ExitCode::BadUsage : ExitCode::BadEnvironment;

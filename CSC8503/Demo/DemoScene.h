@@ -7,6 +7,7 @@
 #include "Vector2.h"
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,8 +16,10 @@ namespace NCL::CSC8503 {
     // The scene of the run: `--scene` when given, else <assets>/Scenes/default.json (the seeded
     // world of seed 1234 as a file). Returns std::nullopt with `scene` set, else prints why and
     // returns BadUsage for a bad --scene file (a bad input), BadEnvironment for a bad default file.
+    // `stopped` is asked while objects load (SceneStopCheck); a code from it ends the load with it.
     std::optional<ExitCode> LoadDemoScene(const DemoOptions& options, const std::filesystem::path& assets,
-                      std::shared_ptr<const SceneDescription>& scene);
+                                          std::shared_ptr<const SceneDescription>& scene,
+                                          const std::function<std::optional<ExitCode>()>& stopped);
 
     // SceneToJson with each object's own colour (not its highlight) and OBJ paths relative to
     // the folder of `dumpFile`, so the dump reloads with --scene; two-space indented, newline.

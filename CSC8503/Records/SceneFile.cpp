@@ -28,6 +28,9 @@ namespace {
         std::string pointer;
         std::string rule;
     };
+    struct LoadStopped {
+        std::size_t objects;   // converted before the stop check said stop
+    };
     [[noreturn]] void Broken(const std::string& pointer, const std::string& rule) { throw SceneError{pointer, rule}; }
 
     std::string PointerToken(const std::string& key) {   // RFC 6901: '~' -> ~0, '/' -> ~1
@@ -275,6 +278,7 @@ namespace {
         SceneDescription scene;
         MeshCache meshes;
         std::unordered_map<std::string, std::size_t> names;
+        const SceneStopCheck& stop;
 
         void ReadObject(const json& o, std::size_t index) {
             const std::string at = "/objects/" + std::to_string(index);
@@ -365,6 +369,7 @@ namespace {
                                    " objects; a scene may hold at most " + std::to_string(SceneLimits::MaxObjects));
                     }
                     ReadObject(parsed, index++);
+                    if (stop && index % SceneLimits::StopCheckObjects == 0 && stop()) throw LoadStopped{index};
                     return false;   // converted: not kept in the tree
                 }
                 return true;
@@ -428,12 +433,16 @@ namespace {
     }
 }
 
-SceneLoadResult NCL::CSC8503::ParseScene(std::string_view text, const std::string& fileName, const fs::path& baseDir) {
-    Loader loader{fileName, baseDir, {}, {}, {}};
+SceneLoadResult NCL::CSC8503::ParseScene(std::string_view text, const std::string& fileName, const fs::path& baseDir,
+                                         const SceneStopCheck& stop) {
+    Loader loader{fileName, baseDir, {}, {}, {}, stop};
     SceneLoadResult result;
     try {
         loader.Parse(text);
         result.scene = std::move(loader.scene);
+    } catch (const LoadStopped& e) {
+        result.stopped = true;
+        result.error = fileName + ": /objects/" + std::to_string(e.objects) + ": loading stopped, as asked";
     } catch (const SceneError& e) {
         result.error = fileName + ": " + (e.pointer.empty() ? "/" : e.pointer) + ": " + e.rule;
     } catch (const json::parse_error& e) {
@@ -457,7 +466,7 @@ SceneLoadResult NCL::CSC8503::ParseScene(std::string_view text, const std::strin
     return result;
 }
 
-SceneLoadResult NCL::CSC8503::LoadSceneFile(const fs::path& path) {
+SceneLoadResult NCL::CSC8503::LoadSceneFile(const fs::path& path, const SceneStopCheck& stop) {
     static_assert(SceneLimits::MaxFileBytes == Rendering::SceneInput.maxBytes);
     SceneLoadResult result;
     std::string text;
@@ -465,5 +474,5 @@ SceneLoadResult NCL::CSC8503::LoadSceneFile(const fs::path& path) {
         result.error = read.Message();
         return result;
     }
-    return ParseScene(text, path.string(), path.parent_path());
+    return ParseScene(text, path.string(), path.parent_path(), stop);
 }

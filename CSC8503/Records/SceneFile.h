@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -26,6 +27,7 @@ namespace NCL::CSC8503 {
         static constexpr std::size_t MaxNameBytes = 255;              // object names, 1..this
         static constexpr float MaxSize = 1.0e6f;                      // volume sizes in (0, MaxSize]
         static constexpr float UnitTolerance = 1.0e-3f;               // | |q| - 1 | for orientations
+        static constexpr std::size_t StopCheckObjects = 1024;         // objects between stop checks
     };
 
     struct SceneVolume {
@@ -65,16 +67,21 @@ namespace NCL::CSC8503 {
     };
 
     struct SceneLoadResult {
-        std::string error;   // empty on success, else one line naming the place
+        std::string error;      // empty on success, else one line naming the place
+        bool stopped = false;   // the stop check ended the load (`error` says where)
         SceneDescription scene;
         bool Ok() const { return error.empty(); }
     };
 
+    // Asked every SceneLimits::StopCheckObjects objects while a scene loads; true ends the load
+    // there (a SIGINT or SIGTERM during a long load). Empty: never asked.
+    using SceneStopCheck = std::function<bool()>;
+
     // Reads and checks a scene file; OBJ paths are relative to the file's folder.
-    SceneLoadResult LoadSceneFile(const std::filesystem::path& path);
+    SceneLoadResult LoadSceneFile(const std::filesystem::path& path, const SceneStopCheck& stop = {});
     // The same from text; `fileName` names it in messages, `baseDir` resolves OBJ paths.
     SceneLoadResult ParseScene(std::string_view text, const std::string& fileName,
-                               const std::filesystem::path& baseDir);
+                               const std::filesystem::path& baseDir, const SceneStopCheck& stop = {});
 
     // Adds the scene's objects to `world` in order (volume, transform, colour, layer, active);
     // the camera is PlaceSceneCamera's.

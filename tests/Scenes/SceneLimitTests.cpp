@@ -68,6 +68,24 @@ namespace SceneLimitTests {
         // test (and this one runs under the sanitizers too).
     }
 
+    // 3000 objects: the stop check is asked after objects 1024 and 2048; saying stop at the
+    // second ends the load there, with no scene; never saying stop loads all 3000.
+    TEST(SceneLimits, StopCheck_AskedEvery1024Objects) {
+        const std::string text = ManyNames(3000);
+        int asked = 0;
+        const SceneLoadResult stopped = ParseScene(text, "s.json", ".", [&] { return ++asked == 2; });
+        EXPECT_TRUE(stopped.stopped);
+        EXPECT_EQ(asked, 2);
+        EXPECT_EQ(stopped.error, "s.json: /objects/2048: loading stopped, as asked");
+        EXPECT_TRUE(stopped.scene.objects.empty());
+        asked = 0;
+        const SceneLoadResult whole = ParseScene(text, "s.json", ".", [&] { return ++asked > 2; });
+        ASSERT_TRUE(whole.Ok()) << whole.error;
+        EXPECT_FALSE(whole.stopped);
+        EXPECT_EQ(asked, 2);
+        EXPECT_EQ(whole.scene.objects.size(), 3000u);
+    }
+
     TEST(SceneLimits, TenMillionObjects_Refused) {
         const std::string text = ManyNames(10'000'000);
         const auto start = std::chrono::steady_clock::now();

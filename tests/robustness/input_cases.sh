@@ -49,7 +49,8 @@ case "$case_name" in
         run_timed 1 "h.png: cannot read image: it is a FIFO (named pipe), not a regular file" script.txt --out out --size 64x64
         only_outputs out ;;
     StopWhileLoading)
-        # SIGTERM while a large scene loads stops the run there: 143, nothing written.
+        # SIGTERM while a large scene loads stops the run there: 143, nothing written, within a
+        # second (the loader asks every 1024 objects; a stop between setup steps only came 1.4 s late).
         python3 -c "
 import json
 print(json.dumps({'objects': [{'name': 'o%d' % i, 'volume': {'type': 'Sphere', 'radius': 1}, 'position': [i, 0, 0]}
@@ -58,8 +59,9 @@ print(json.dumps({'objects': [{'name': 'o%d' % i, 'volume': {'type': 'Sphere', '
         "$DEMO" script.txt --out out --scene big.json >log 2>&1 & pid=$!
         sleep 0.3; kill -TERM $pid; start=$(date +%s%N)
         wait $pid; got=$?; cat log
-        echo "stopped $(( ($(date +%s%N) - start) / 1000000 )) ms after SIGTERM"
+        ms=$(( ($(date +%s%N) - start) / 1000000 )); echo "stopped $ms ms after SIGTERM"
         [ "$got" -eq 143 ] || fail "exit code $got, expected 143"
+        [ "$ms" -le 1000 ] || fail "stopped $ms ms after SIGTERM, expected at most 1000 ms"
         grep -qF "stopped by SIGTERM before the first frame; nothing was written" log || fail "no account"
         no_output ;;
     InputDeepNesting)

@@ -60,7 +60,7 @@ std::optional<ExitCode> DemoSession::Start() {
     if (std::error_code dirError; !fs::is_directory(assets, dirError)) {
         return Fail(ExitCode::BadEnvironment, assets.string() + ": asset folder not found");
     }
-    if (const auto code = LoadDemoScene(options, assets, scene)) {
+    if (const auto code = LoadDemoScene(options, assets, scene, StoppedBeforeFirstFrame)) {
         return code;   // before any output: a bad scene writes nothing
     }
     if (const auto stopped = StoppedBeforeFirstFrame()) {
