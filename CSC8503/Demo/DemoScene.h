@@ -24,4 +24,7 @@ namespace NCL::CSC8503 {
     // SceneToJson with each object's own colour (not its highlight) and OBJ paths relative to
     // the folder of `dumpFile`, so the dump reloads with --scene; two-space indented, newline.
     std::string DemoSceneDump(const TutorialGame& game, const Maths::Vector2& viewport, const std::string& dumpFile);
+    // Why DemoSceneDump of `scene` to `dumpFile` would not reload: an OBJ path that, as written
+    // from the dump's folder, is not UTF-8 (a folder named in another encoding); empty when none.
+    std::string SceneDumpProblem(const SceneDescription& scene, const std::string& dumpFile);
 }

@@ -34,17 +34,7 @@ namespace {
         void Number(const char* key, float value) override { out[key] = value; }
         void Vector(const char* key, const Vector3& value) override { out[key] = Vec(value); }
         void Flag(const char* key, bool value) override { out[key] = value; }
-        void File(const char* key, const std::string& path) override {
-            // Relative to the dump's folder when both are absolute paths on one root (a scene
-            // file resolves it from its own folder); otherwise as given.
-            const std::filesystem::path p(path);
-            std::filesystem::path written = p;
-            if (!relativeTo.empty() && p.is_absolute()) {
-                const std::filesystem::path relative = p.lexically_relative(relativeTo);
-                written = relative.empty() ? p : relative;
-            }
-            out[key] = Name(written.generic_string());
-        }
+        void File(const char* key, const std::string& path) override { out[key] = Name(SceneFilePath(path, relativeTo)); }
 
     private:
         json& out;
@@ -60,6 +50,16 @@ namespace {
         v->Describe(writer);
         return j;
     }
+}
+
+std::string NCL::CSC8503::SceneFilePath(const std::string& path, const std::filesystem::path& relativeTo) {
+    // Relative to the dump's folder (a scene file resolves it from its own folder).
+    const std::filesystem::path p(path);
+    if (relativeTo.empty() || !p.is_absolute()) {
+        return p.generic_string();
+    }
+    const std::filesystem::path relative = p.lexically_relative(std::filesystem::absolute(relativeTo).lexically_normal());
+    return (relative.empty() ? p : relative).generic_string();
 }
 
 json NCL::CSC8503::SceneToJson(const GameWorld& world, const Vector2& viewport, const SceneJsonOptions& options) {

@@ -23,6 +23,11 @@ namespace NCL::CSC8503 {
     nlohmann::json SceneToJson(const GameWorld& world, const Maths::Vector2& viewport,
                                const SceneJsonOptions& options = {});
 
+    // A volume's file path as SceneToJson writes it: relative to `relativeTo` (made absolute)
+    // when both are absolute paths on one root, else as held. JSON text is UTF-8: for each byte of
+    // a path that is not, SceneToJson writes U+FFFD (and the dump does not reload).
+    std::string SceneFilePath(const std::string& path, const std::filesystem::path& relativeTo);
+
     // One ray event (an events.jsonl line): frame, source, mouse pixel, origin, direction, the
     // settings and the hit, or null on a miss.
     nlohmann::json RayEventToJson(const RayEvent& e);

@@ -29,7 +29,7 @@ set(NCL_ROBUSTNESS_CASES
     VideoUnknownExtension VideoHugeWindow VideoOddSize VideoNoEncoder VideoUnwritable VideoSizeLimit JUnitBadName
     ReportOwnOutput ReportAfterFailedExpect VideoStoppedBySignal ProgressOnTerminal
     InputSpecialFiles StopWhileLoading InputDeepNesting InputNamesNotText FailurePicturesPlanned InputSmallOnes
-    ArgumentsNotText)
+    DumpScenePathNotText ArgumentsNotText)
 foreach(case ${NCL_ROBUSTNESS_CASES})
     add_test(NAME Robustness.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_cases.sh ${case})
     set_tests_properties(Robustness.${case} PROPERTIES

@@ -126,6 +126,22 @@ print(json.dumps({'objects': [{'name': 'o%d' % i, 'volume': {'type': 'Sphere', '
 expect image $name
 " --update-goldens
         [ -f "$name" ] || fail "the golden was not written" ;;
+    DumpScenePathNotText)
+        # A mesh in a folder whose name is not UTF-8 (caf<0xE9>/): a dump that would have to name
+        # that folder is refused before the first frame (JSON text is UTF-8); a dump beside the mesh
+        # names it "m.obj" and reloads into the same world, byte for byte the same dump.
+        dir=$(printf 'caf\351')
+        mkdir "$dir" && printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$dir/m.obj"
+        printf '{"objects": [{"name": "m", "volume": {"type": "Mesh", "obj": "m.obj"}}]}\n' >"$dir/s.json"
+        printf '%s' "$shot" >script.txt
+        run 2 "--dump-scene: 'd.json' cannot name the mesh of /objects/0 ('m'): its path from the dump's folder, 'caf\\xe9/m.obj', is not UTF-8" \
+            script.txt --out out --scene "$dir/s.json" --dump-scene d.json
+        no_output; [ ! -e d.json ] || fail "d.json was written"
+        run 0 "wrote caf\\xe9/d.json" script.txt --out out --scene "$dir/s.json" --dump-scene "$dir/d.json"
+        grep -qF '"obj": "m.obj"' "$dir/d.json" || fail "the dump does not name the mesh beside it: $(grep obj "$dir/d.json")"
+        rm -rf out
+        run 0 "wrote caf\\xe9/e.json" script.txt --out out --scene "$dir/d.json" --dump-scene "$dir/e.json"
+        unchanged "$dir/e.json" "$dir/d.json" ;;
     ArgumentsNotText)
         # Command-line arguments holding an escape sequence and a byte that is not UTF-8 reach the
         # terminal as escapes, in the demo's own messages and in the option parser's.

@@ -63,6 +63,11 @@ std::optional<ExitCode> DemoSession::Start() {
     if (const auto code = LoadDemoScene(options, assets, scene, StoppedBeforeFirstFrame)) {
         return code;   // before any output: a bad scene writes nothing
     }
+    if (!options.dumpScene.empty()) {
+        if (const std::string why = SceneDumpProblem(*scene, options.dumpScene); !why.empty()) {
+            return Fail(ExitCode::BadUsage, why);
+        }
+    }
     if (const auto stopped = StoppedBeforeFirstFrame()) {
         return stopped;
     }
