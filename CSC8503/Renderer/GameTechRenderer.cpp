@@ -267,7 +267,17 @@ void GameTechRenderer::DrawScene(const std::vector<DrawItem>& items, const Matri
     const GLint worldUV = s.Uniform("worldUVScale");
     // The checkerboard texture holds 2x2 squares.
     const float floorUV = 1.0f / (2.0f * std::max(options.floorSquareSize, 1e-3f));
+    // Nearest first, the floor last: hidden fragments fail the depth test before they are shaded.
+    // Opaque surfaces under GL_LESS give the same picture in any order (but exact depth ties).
+    std::vector<std::pair<float, const DrawItem*>> order;
+    order.reserve(items.size());
     for (const DrawItem& item : items) {
+        const bool floor = item.object->GetLayer() == options.floorLayer;
+        order.emplace_back(floor ? INFINITY : (item.model.GetPositionVector() - cameraPos).LengthSquared(), &item);
+    }
+    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [distance, drawn] : order) {
+        const DrawItem& item = *drawn;
         const bool floor = item.object->GetLayer() == options.floorLayer;
         SetMatrix(gl, model, item.model);
         SetMatrix(gl, normal, item.model.Inverse().Transposed());
