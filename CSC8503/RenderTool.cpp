@@ -1,20 +1,7 @@
 // render-scene: renders the default TutorialGame world to a PNG (one picture, or N for timing),
-// or times frames at several sizes (--bench).
-//
-//   render-scene OUT.png [--gl auto|egl-device|egl-surfaceless|osmesa] [--size WxH]
-//                [--click X Y] [--cursor X Y] [--camera X Y Z PITCH YAW] [--pick-map PICK.png]
-//                [--frames N] [--msaa N] [--assets DIR]
-//   render-scene --bench [--sizes 64x64,640x360,1280x720] [--frames N] [--msaa N] [--gl ...]
-//
-// --click enters select mode and left-clicks pixel (X, Y) (the selected object turns green and
-// the ray is drawn); the cursor is drawn there too unless --cursor says otherwise. --camera moves
-// the camera after the click (pitch and yaw in degrees), so that the clicked ray is seen from
-// the side. --frames N
-// renders N times and prints the mean render, resolve, readback and PNG encode times (the same
-// world each time, so frames after the first reuse the first's picture). --msaa N: samples per
-// pixel (default 4). --bench: per size, the median frame of N (default 20) in each case of
-// RunBench below, beside the empty-frame floor measured in the same run.
-// Exit codes: 0 written; 1 bad arguments; 2 no GL context; 3 renderer failed; 4 writing failed.
+// or times frames at several sizes (--bench). Usage() lists the options; docs/rendering.md says
+// what each does. Exit codes: 0 written; 1 bad arguments; 2 no GL context; 3 renderer failed;
+// 4 writing failed.
 #include "GameLoop.h"
 #include "GameTechRenderer.h"
 #include "HeadlessContext.h"

@@ -1,17 +1,9 @@
 #pragma once
-// The one owner of a frame of TutorialGame, for every caller: the demo, render-scene and the
-// tests. A frame, in order:
-//   1. the previous frame's Debug lines and text are aged by its dt (Debug::UpdateRenderables);
-//   2. a camera placement, when the frame carries one (the script's `camera`), is applied;
-//   3. TutorialGame::UpdateGame(dt, input, screen size);
-//   4. the rays the game cast in the frame are taken from it (TakeRayEvents).
-// Between two Steps the frame's Debug lines and text are whole: draw them then. Ageing at the
-// start of the next frame rather than the end of this one gives the same sequence (update, draw,
-// age, update, ...) without a second call to forget.
-//
-// Debug is process-wide, so a run starts clean: the constructor clears it, and nothing earlier
-// in the process (another run, another test) shows in this run's pictures. The input's frame
-// state (InputState::UpdateFrameState) stays with whoever feeds the input (the script runner).
+// The one owner of a frame of TutorialGame (the demo, render-scene, the tests). A frame: (1) the
+// previous frame's Debug lines and text are aged by its dt; (2) the frame's camera placement, if
+// any, is applied; (3) TutorialGame::UpdateGame; (4) its rays are taken. Between two Steps the
+// Debug output is whole: draw it then. Debug is process-wide, so the constructor clears it; the
+// input's frame state stays with whoever feeds the input.
 #include "InputState.h"
 #include "RayEvent.h"
 #include "TutorialGame.h"
