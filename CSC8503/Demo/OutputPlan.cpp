@@ -1,5 +1,7 @@
 #include "OutputPlan.h"
 
+#include "DemoMessages.h"
+
 #include <sys/stat.h>
 
 #include <map>
@@ -19,10 +21,6 @@ namespace {
         if (const auto* shot = std::get_if<Commands::Screenshot>(&c)) return {&shot->file, "screenshot"};
         if (const auto* pick = std::get_if<Commands::Pickmap>(&c)) return {&pick->file, "pickmap"};
         return {};
-    }
-    std::string Place(const Script& script, const ScriptCommand& c) {
-        const CommandPlace& at = PlaceOf(c);
-        return script.fileName + ":" + std::to_string(at.line) + ":" + std::to_string(at.column);
     }
     std::string Formatted(float v) {
         std::string s = std::to_string(v);
@@ -80,7 +78,7 @@ std::string NCL::CSC8503::CheckScriptPlan(const Script& script, const std::vecto
         if (click && click->pixel &&
             (click->pixel->x >= static_cast<float>(script.windowWidth) ||
              click->pixel->y >= static_cast<float>(script.windowHeight))) {
-            problems += Place(script, c) + ": click position (" + Formatted(click->pixel->x) + ", " +
+            problems += Place(script, PlaceOf(c)) + ": click position (" + Formatted(click->pixel->x) + ", " +
                         Formatted(click->pixel->y) +
                         ") is not a pixel of the " + std::to_string(script.windowWidth) + "x" +
                         std::to_string(script.windowHeight) + " window (x 0 to " +
@@ -102,10 +100,10 @@ std::string NCL::CSC8503::CheckScriptPlan(const Script& script, const std::vecto
     for (const ScriptCommand& c : script.commands) {
         const std::string line = std::to_string(PlaceOf(c).line);
         if (const OutputOf o = Output(c); o.file) {
-            planned.push_back({*o.file, Place(script, c) + ": " + o.what + " name '" + *o.file + "' ", "line " + line});
+            planned.push_back({*o.file, Place(script, PlaceOf(c)) + ": " + o.what + " name '" + *o.file + "' ", "line " + line});
         } else if (std::holds_alternative<Commands::ExpectImage>(c)) {
             for (const std::string& name : FailurePictures(stems.at(PlaceOf(c).line))) {
-                planned.push_back({name, Place(script, c) + ": expect image's failure picture '" + name + "' ",
+                planned.push_back({name, Place(script, PlaceOf(c)) + ": expect image's failure picture '" + name + "' ",
                                    "line " + line + " (a failure picture of expect image)"});
             }
         }
@@ -180,7 +178,7 @@ std::string NCL::CSC8503::ResolveSceneDump(const std::string& dump, const std::s
     }
     for (const ScriptCommand& c : script.commands) {
         if (const OutputOf o = Output(c); o.file && ownOutput(*o.file)) {
-            return head + "is the run's own " + o.what + " '" + *o.file + "' (" + Place(script, c) + ")";
+            return head + "is the run's own " + o.what + " '" + *o.file + "' (" + Place(script, PlaceOf(c)) + ")";
         }
     }
     for (const RunOutput& r : runOutputs) {
@@ -207,12 +205,12 @@ std::string NCL::CSC8503::CheckFolderPlan(const Script& script, const Rendering:
         const OutputOf o = Output(c);
         if (o.file) {
             if (const std::string why = folder.CheckName(*o.file); !why.empty()) {
-                problems += Place(script, c) + ": " + o.what + " name '" + *o.file + "' " + why + "\n";
+                problems += Place(script, PlaceOf(c)) + ": " + o.what + " name '" + *o.file + "' " + why + "\n";
             }
         } else if (std::holds_alternative<Commands::ExpectImage>(c)) {
             for (const std::string& name : FailurePictures(stems.at(PlaceOf(c).line))) {
                 if (const std::string why = folder.CheckName(name); !why.empty()) {
-                    problems += Place(script, c) + ": expect image's failure picture '" + name + "' " + why + "\n";
+                    problems += Place(script, PlaceOf(c)) + ": expect image's failure picture '" + name + "' " + why + "\n";
                 }
             }
         }

@@ -15,13 +15,16 @@ namespace fs = std::filesystem;
 namespace VideoDemoTests {
     using namespace NCL::Rendering;
 
-    // The frames of report-run.txt (ScriptRunner.h's rules): `wait 1` is frame 0 (01-scene.png);
-    // `tap Q` frame 1; the first click frame 2 (02-cube-selected.png); the second click needs the
-    // button up first, frame 3, and is down in frame 4 (03-sphere-selected.png); `wait 3` frames
-    // 5-7. Eight frames.
+    // The frames of report-run.txt, counted from 1 (ScriptRunner.h's rules): `wait 1` is frame 1
+    // (01-scene.png); `tap Q` frame 2; the first click frame 3 (02-cube-selected.png); the second
+    // click needs the button up first, frame 4, and is down in frame 5 (03-sphere-selected.png);
+    // `wait 3` frames 6-8. Eight frames.
     constexpr int RunFrames = 8;
     const std::pair<const char*, int> Screenshots[] = {
-        {"01-scene.png", 0}, {"02-cube-selected.png", 2}, {"03-sphere-selected.png", 4}};
+        {"01-scene.png", 1}, {"02-cube-selected.png", 3}, {"03-sphere-selected.png", 5}};
+
+    // Frame `frame` (from 1) of a decoded video.
+    const auto& Frame(const VideoDecode::Decoded& d, int frame) { return d.frames.at(static_cast<std::size_t>(frame - 1)); }
 
     // Runs the demo; returns its exit status.
     int RunDemo(const fs::path& out, const std::string& extraArgs) {
@@ -55,14 +58,14 @@ namespace VideoDemoTests {
         for (const auto& [name, frame] : Screenshots) {
             Image shot;
             ASSERT_TRUE(ReadImage(out / name, shot));
-            const double psnr = VideoDecode::Psnr(d.frames[static_cast<std::size_t>(frame)], shot);
+            const double psnr = VideoDecode::Psnr(Frame(d, frame), shot);
             std::printf("%s: frame %d against %s: PSNR %.2f dB\n", ext.c_str(), frame, name, psnr);
             EXPECT_GE(psnr, floor) << name << " against video frame " << frame;
         }
-        // The cube turns green in frame 2: frame 1 must not pass for it (the comparison can fail).
+        // The cube turns green in frame 3: frame 2 must not pass for it (the comparison can fail).
         Image selected;
         ASSERT_TRUE(ReadImage(out / "02-cube-selected.png", selected));
-        EXPECT_LT(VideoDecode::Psnr(d.frames[1], selected), VideoDecode::Psnr(d.frames[2], selected));
+        EXPECT_LT(VideoDecode::Psnr(Frame(d, 2), selected), VideoDecode::Psnr(Frame(d, 3), selected));
     }
     INSTANTIATE_TEST_SUITE_P(Video, DemoVideo, ::testing::Values(".mp4", ".webm", ".gif"),
                              [](const auto& info) { return std::string(info.param + 1); });
@@ -80,8 +83,8 @@ namespace VideoDemoTests {
     class DemoVideoHold : public ::testing::TestWithParam<const char*> {};
 
     TEST_P(DemoVideoHold, ShortScript_HoldsEachScreenshotASecond) {
-        // report-run.txt is 8 frames (0.13 s): --video-pace auto holds. Screenshots in frames 0, 2
-        // and 4 (2 and 4 also clicks) last 60 periods of 1/60 s, the others one: frame starts
+        // report-run.txt is 8 frames (0.13 s): --video-pace auto holds. Screenshots in frames 1, 3
+        // and 5 (3 and 5 also clicks) last 60 periods of 1/60 s, the others one: frame starts
         // 0, 60, 61, 121, 122, 182, 183, 184 periods. Matroska keeps milliseconds: 1 ms allowed.
         const std::string ext = GetParam();
         const fs::path out = fs::path(NCL_TEST_OUTPUT_DIR) / ("demo-video-hold" + ext.substr(1));
@@ -92,13 +95,13 @@ namespace VideoDemoTests {
         ASSERT_EQ(static_cast<int>(d.frames.size()), RunFrames);
         const int starts[RunFrames] = {0, 60, 61, 121, 122, 182, 183, 184};
         for (int i = 0; i < RunFrames; ++i) {
-            EXPECT_NEAR(d.seconds[static_cast<std::size_t>(i)], starts[i] / 60.0, 0.0011) << "frame " << i;
+            EXPECT_NEAR(d.seconds[static_cast<std::size_t>(i)], starts[i] / 60.0, 0.0011) << "frame " << i + 1;
         }
         // The held frames are still the screenshots.
         for (const auto& [name, frame] : Screenshots) {
             Image shot;
             ASSERT_TRUE(ReadImage(out / name, shot));
-            EXPECT_GE(VideoDecode::Psnr(d.frames[static_cast<std::size_t>(frame)], shot), 35.0) << name;
+            EXPECT_GE(VideoDecode::Psnr(Frame(d, frame), shot), 35.0) << name;
         }
     }
     INSTANTIATE_TEST_SUITE_P(Video, DemoVideoHold, ::testing::Values(".mp4", ".webm"),
