@@ -8,6 +8,7 @@
 #include "Vector2.h"
 #include "Vector3.h"
 #include "Ray.h"
+#include "WorldTestNames.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -19,12 +20,7 @@
 #include <string>
 
 namespace CameraRayTests {
-    using NCL::CSC8503::Camera;
-    using NCL::CSC8503::Ray;
-    using NCL::Maths::Matrix4;
-    using NCL::Maths::Vector2;
-    using NCL::Maths::Vector3;
-    namespace CD = NCL::CSC8503::CollisionDetection;
+    using namespace WorldTestNames;
 
     glm::dmat4 ToGlm(const Matrix4& m) {
         glm::dmat4 g(1.0);
@@ -80,7 +76,6 @@ namespace CameraRayTests {
     }
     glm::dvec3 GlmUp(const Camera& c) { return glm::dvec3(glm::inverse(GlmView(c)) * glm::dvec4(0, 1, 0, 0)); }
 
-    using NCL::Maths::Uniform;
 
     // A random pose with well-separated planes: position in a 200-unit cube, pitch within
     // +-89 degrees, any yaw (negative and past 360 included), fov 20-100, near 0.1-2,

@@ -5,6 +5,7 @@
 #include "GameWorld.h"
 #include "Ray.h"
 #include "SphereVolume.h"
+#include "WorldTestNames.h"
 
 #include <gtest/gtest.h>
 
@@ -13,16 +14,8 @@
 #include <vector>
 
 namespace GameWorldTests {
-    using NCL::CSC8503::CollisionVolume;
-    using NCL::CSC8503::Ray;
-    using NCL::CSC8503::RayCollision;
-    using NCL::CSC8503::SphereVolume;
-    using NCL::CSC8503::VolumeType;
-    using NCL::CSC8503::GameObject;
-    using NCL::CSC8503::GameWorld;
+    using namespace WorldTestNames;
     using NCL::CSC8503::Layer::Default;
-    using NCL::CSC8503::MaxLayers;
-    using NCL::Maths::Vector3;
 
     // Counts how many of its kind have been destroyed.
     class CountedObject : public GameObject {

@@ -7,6 +7,7 @@
 #include "Ray.h"
 #include "RaycastSettings.h"
 #include "SphereVolume.h"
+#include "WorldTestNames.h"
 
 #include <gtest/gtest.h>
 
@@ -17,20 +18,7 @@
 #include <vector>
 
 namespace LayerFilterTests {
-    using NCL::CSC8503::Ray;
-    using NCL::CSC8503::RayCollision;
-    using NCL::CSC8503::SphereVolume;
-    using NCL::CSC8503::AllLayers;
-    using NCL::CSC8503::DefaultRaycastLayers;
-    using NCL::CSC8503::GameObject;
-    using NCL::CSC8503::GameWorld;
-    using NCL::CSC8503::LayerBit;
-    using NCL::CSC8503::LayerMask;
-    using NCL::CSC8503::MaxLayers;
-    using NCL::CSC8503::RaycastMode;
-    using NCL::CSC8503::RaycastSettings;
-    using NCL::Maths::Vector3;
-    namespace Layer = NCL::CSC8503::Layer;
+    using namespace WorldTestNames;
 
     static_assert(LayerBit(0) == 1u);
     static_assert(LayerBit(31) == 0x80000000u);

@@ -8,6 +8,7 @@
 #include "OBBVolume.h"
 #include "SphereVolume.h"
 #include "Support/RandomScene.h"
+#include "WorldTestNames.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -19,26 +20,11 @@
 #include <random>
 
 namespace MouseRayPickTests {
-    using NCL::CSC8503::AABBVolume;
-    using NCL::CSC8503::Camera;
-    using NCL::CSC8503::CapsuleVolume;
-    using NCL::CSC8503::CollisionVolume;
-    using NCL::CSC8503::OBBVolume;
-    using NCL::CSC8503::Ray;
-    using NCL::CSC8503::RayCollision;
-    using NCL::CSC8503::SphereVolume;
-    using NCL::CSC8503::VolumeType;
-    using NCL::CSC8503::GameObject;
-    using NCL::CSC8503::GameWorld;
-    using NCL::Maths::Quaternion;
-    using NCL::Maths::Vector2;
-    using NCL::Maths::Vector3;
-    namespace CD = NCL::CSC8503::CollisionDetection;
+    using namespace WorldTestNames;
 
     glm::dvec3 ToGlm(const Vector3& v) { return {v.x, v.y, v.z}; }
     Vector3 FromGlm(const glm::dvec3& v) { return {float(v.x), float(v.y), float(v.z)}; }
 
-    using NCL::Maths::Uniform;
 
     glm::dmat4 GlmView(const Camera& c) {
         glm::dmat4 v = glm::rotate(glm::dmat4(1.0), glm::radians(-double(c.GetPitch())), glm::dvec3(1, 0, 0));

@@ -6,6 +6,7 @@
 #include "Ray.h"
 #include "Transform.h"
 #include "Support/RandomScene.h"
+#include "WorldTestNames.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -17,18 +18,12 @@
 #include <random>
 
 namespace TransformTests {
-    using NCL::CSC8503::Ray;
-    using NCL::CSC8503::Transform;
-    using NCL::Maths::Matrix4;
-    using NCL::Maths::Quaternion;
-    using NCL::Maths::Vector3;
-    namespace CD = NCL::CSC8503::CollisionDetection;
+    using namespace WorldTestNames;
 
     constexpr float Rt2 = 0.70710678f;
 
     glm::dvec3 ToGlm(const Vector3& v) { return {v.x, v.y, v.z}; }
 
-    using NCL::Maths::Uniform;
 
     using RandomScene::RandomUnitVector;
 

@@ -7,6 +7,7 @@
 #include "Ray.h"
 #include "RaycastSettings.h"
 #include "SphereVolume.h"
+#include "WorldTestNames.h"
 
 #include <gtest/gtest.h>
 
@@ -16,17 +17,7 @@
 #include <vector>
 
 namespace TutorialRaycastTests {
-    using NCL::CSC8503::AABBVolume;
-    using NCL::CSC8503::Ray;
-    using NCL::CSC8503::RayCollision;
-    using NCL::CSC8503::SphereVolume;
-    using NCL::CSC8503::GameObject;
-    using NCL::CSC8503::GameWorld;
-    using NCL::CSC8503::RaycastMode;
-    using NCL::CSC8503::RaycastSettings;
-    using NCL::Maths::Vector3;
-    namespace CD = NCL::CSC8503::CollisionDetection;
-    namespace Layer = NCL::CSC8503::Layer;
+    using namespace WorldTestNames;
 
     constexpr float FMax = std::numeric_limits<float>::max();
     constexpr float NaN = std::numeric_limits<float>::quiet_NaN();

@@ -12,6 +12,7 @@
 #include "RaycastSettings.h"
 #include "SphereVolume.h"
 #include "Support/RandomScene.h"
+#include "WorldTestNames.h"
 
 #include <gtest/gtest.h>
 
@@ -21,21 +22,8 @@
 #include <vector>
 
 namespace WorldBVHFilterTests {
-    using NCL::CSC8503::AABBVolume;
-    using NCL::CSC8503::CapsuleVolume;
-    using NCL::CSC8503::OBBVolume;
-    using NCL::CSC8503::Ray;
-    using NCL::CSC8503::RayCollision;
-    using NCL::CSC8503::SphereVolume;
-    using NCL::CSC8503::AllLayers;
-    using NCL::CSC8503::GameObject;
-    using NCL::CSC8503::GameWorld;
-    using NCL::CSC8503::RaycastMode;
-    using NCL::CSC8503::RaycastSettings;
-    using NCL::Maths::Vector3;
+    using namespace WorldTestNames;
 
-    using NCL::Maths::Uniform;
-    using NCL::Maths::UniformInt;
     using RandomScene::RandomPoint;
 
     void AddRandomObject(GameWorld& world, std::mt19937& rng) {

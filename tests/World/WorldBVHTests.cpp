@@ -14,6 +14,7 @@
 #include "RaycastSettings.h"
 #include "SphereVolume.h"
 #include "Support/RandomScene.h"
+#include "WorldTestNames.h"
 
 #include <gtest/gtest.h>
 
@@ -29,26 +30,8 @@
 #include <vector>
 
 namespace WorldBVHTests {
-    using NCL::CSC8503::AABBVolume;
-    using NCL::CSC8503::Camera;
-    using NCL::CSC8503::CapsuleVolume;
-    using NCL::CSC8503::OBBVolume;
-    using NCL::CSC8503::Ray;
-    using NCL::CSC8503::RayCollision;
-    using NCL::CSC8503::SphereVolume;
-    using NCL::CSC8503::AllLayers;
-    using NCL::CSC8503::GameObject;
-    using NCL::CSC8503::GameWorld;
-    using NCL::CSC8503::LayerBit;
-    using NCL::CSC8503::RaycastMode;
-    using NCL::CSC8503::RaycastSettings;
-    using NCL::Maths::Quaternion;
-    using NCL::Maths::Vector2;
-    using NCL::Maths::Vector3;
-    namespace CD = NCL::CSC8503::CollisionDetection;
+    using namespace WorldTestNames;
 
-    using NCL::Maths::Uniform;
-    using NCL::Maths::UniformInt;
     using RandomScene::Chance;
     using RandomScene::RandomOrientation;
     using RandomScene::RandomUnitVector;

@@ -11,6 +11,7 @@
 #include "Ray.h"
 #include "RaycastSettings.h"
 #include "SphereVolume.h"
+#include "WorldTestNames.h"
 
 #include <gtest/gtest.h>
 
@@ -23,20 +24,7 @@
 
 namespace WorldBVHUpdateTests {
     using namespace WorldBVHTestSupport;
-    using NCL::CSC8503::AABBVolume;
-    using NCL::CSC8503::CapsuleVolume;
-    using NCL::CSC8503::OBBVolume;
-    using NCL::CSC8503::Ray;
-    using NCL::CSC8503::RayCollision;
-    using NCL::CSC8503::SphereVolume;
-    using NCL::CSC8503::AllLayers;
-    using NCL::CSC8503::GameObject;
-    using NCL::CSC8503::GameWorld;
-    using NCL::CSC8503::RaycastMode;
-    using NCL::CSC8503::RaycastSettings;
-    using NCL::CSC8503::Transform;
-    using NCL::Maths::Quaternion;
-    using NCL::Maths::Vector3;
+    using namespace WorldTestNames;
 
     std::vector<GameObject*> Objects(const GameWorld& world) {
         std::vector<GameObject*> out;
