@@ -37,7 +37,12 @@ function(ncl_student_folder name)
     file(MAKE_DIRECTORY ${scratch} ${folder})
     foreach(layer IN ITEMS ${exercise}/Template ${F_LAYERS})
         file(GLOB files CONFIGURE_DEPENDS ${layer}/*.cpp)
-        file(COPY ${files} DESTINATION ${scratch})
+        # COPY_FILE, not file(COPY): file(COPY) skips a file whose copy has the same timestamp,
+        # and a fresh clone gives the template and the solution the same one.
+        foreach(f IN LISTS files)
+            get_filename_component(leaf ${f} NAME)
+            file(COPY_FILE ${f} ${scratch}/${leaf})
+        endforeach()
     endforeach()
     if(F_PATCH)
         execute_process(COMMAND ${NCL_PATCH_EXECUTABLE} -p1 -s -d ${scratch} -i ${F_PATCH}
