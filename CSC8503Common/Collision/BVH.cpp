@@ -249,8 +249,16 @@ bool NCL::CSC8503::QuantiseNodes(const BVH8& bvh, std::vector<BVH8QuantisedNode>
     out.resize(bvh.NodeCount());
     const BVH8::Node* nodes = bvh.NodeData();
     for (size_t k = 0; k < out.size(); ++k) {
-        const BVH8::Node& n = nodes[k];
-        BVH8QuantisedNode& q = out[k];
+        if (!QuantiseNode(nodes[k], out[k])) {
+            out.clear();
+            return false;
+        }
+    }
+    return true;
+}
+
+bool NCL::CSC8503::QuantiseNode(const BVH8::Node& n, BVH8QuantisedNode& q) {
+    {
         unsigned lanes = 0;
         for (unsigned i = 0; i < BVH8::NodeWidth; ++i) {
             q.child[i] = n.child[i];
@@ -261,7 +269,6 @@ bool NCL::CSC8503::QuantiseNodes(const BVH8& bvh, std::vector<BVH8QuantisedNode>
         q.lanes = static_cast<uint8_t>(lanes);
         for (int a = 0; a < 3; ++a) {
             if (!QuantiseAxis(n, lanes, a, q)) {
-                out.clear();
                 return false;
             }
         }

@@ -141,6 +141,10 @@ namespace NCL::CSC8503 {
         // the world query's per-instruction-set paths (World/Query/QueryPathTable.h).
         const Node* NodeData() const { return nodes.data(); }
         const Leaf* LeafData() const { return leaves.data(); }
+        // The leaf blocks changed since the last Refit() (SetPrimitiveBox), and the (node << 3 | lane)
+        // that refers to a leaf block: what a copy of the nodes needs to follow a refit.
+        std::span<const uint32_t> PendingRefitLeaves() const { return dirtyLeaves; }
+        uint32_t LeafParentLink(uint32_t leaf) const { return leafParent[leaf]; }
 
         // Checks the structure (Box2D's b2DynamicTree_Validate): nodes in pre-order with parent
         // links that point back, every lane's box holding its child's boxes, every leaf block
@@ -211,6 +215,8 @@ namespace NCL::CSC8503 {
     // empty, when some node's boxes span more than the grid reaches (coordinates beyond about
     // 1e30): walk the BVH8's own nodes then.
     bool QuantiseNodes(const BVH8& bvh, std::vector<BVH8QuantisedNode>& out);
+    // Quantises one node (QuantiseNodes' rule); false when its boxes span more than the grid reaches.
+    bool QuantiseNode(const BVH8::Node& n, BVH8QuantisedNode& out);
 
     // ---- Traversal, inline so the callback inlines --------------------------------------------
 

@@ -138,7 +138,8 @@ namespace RayQueryPathTests {
 
     // A world past LargeStructureBytes (WorldBVH.h): the 8-lane paths walk the quantised nodes
     // (8-bit child planes, rounded outward), the baseline the full-precision ones; every path must
-    // still give brute force's answers and the baseline's bit for bit (an any hit: one of its hits).
+    // still give brute force's answers and the baseline's bit for bit (an any hit: one of its hits),
+    // before and after refits.
     TEST(RayQueryPath, LargeWorld_QuantisedWalkGivesTheBaselinesAnswersBitForBit) {
         const RestorePath restore;
         const std::vector<RayQueryPath> paths = AvailablePaths();
@@ -152,6 +153,20 @@ namespace RayQueryPathTests {
             ASSERT_NO_FATAL_FAILURE(ExpectEveryPathAgrees(w, RandomCase(w, rng), paths, hits, false));
         }
         EXPECT_GT(hits, 100);
+        // Moved and removed objects: refits, which the quantised copy follows node chain by chain.
+        const auto& objects = w.world.GetObjects();
+        for (int round = 0; round < 3; ++round) {
+            for (int k = 0; k < 40; ++k) {
+                GameObject& o = *objects[size_t(UniformInt(rng, 0, int(objects.size()) - 1))];
+                o.GetTransform().SetPosition(o.GetTransform().GetPosition() + Vector3(Uniform(rng, -30.0f, 30.0f), 0, 0));
+            }
+            w.removed.push_back(w.world.RemoveGameObject(objects[size_t(UniformInt(rng, 0, int(objects.size()) - 1))].get()));
+            w.world.UpdateAccelerationStructure();
+            ASSERT_EQ(w.world.GetAccelerationStats().fullBuilds, 1u) << "the changes must be refits, not rebuilds";
+            for (int i = 0; i < 100; ++i) {
+                ASSERT_NO_FATAL_FAILURE(ExpectEveryPathAgrees(w, RandomCase(w, rng), paths, hits, false));
+            }
+        }
     }
 
     // The packet query (RaycastClosestBatch's runs of 16, RaycastPixels' 4x4 tiles) against

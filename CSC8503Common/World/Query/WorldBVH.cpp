@@ -351,6 +351,9 @@ void WorldBVH::Update(std::span<const std::unique_ptr<GameObject>> objects) {
         ++refitCount;
     }
     dirtyMain.clear();
+    const std::span<const uint32_t> pending = mainTree.PendingRefitLeaves();
+    refitAll = pending.size() > mainTree.LeafCount() / 8;
+    refitLeaves.assign(pending.begin(), refitAll ? pending.begin() : pending.end());
     mainTree.Refit();
 
     const size_t live = mainLive + deltaLive;
@@ -372,9 +375,26 @@ void WorldBVH::Update(std::span<const std::unique_ptr<GameObject>> objects) {
 void WorldBVH::PublishQueryData() {
     mainBytes = mainTree.MemoryBytes() + mainShapes.size() * sizeof(SlotShape);
     const bool large = mainBytes > WorldBVHDetail::LargeStructureBytes;
-    if (!large || !QuantiseNodes(mainTree, mainQuantised)) {
+    bool quantised = false;
+    if (large && !refitAll && quantisedAtBuild == fullBuilds && mainQuantised.size() == mainTree.NodeCount()) {
+        // Only the refit's chains changed: requantise them up to the root.
+        quantised = true;
+        const BVH8::Node* nodes = mainTree.NodeData();
+        for (size_t i = 0; i < refitLeaves.size() && quantised; ++i) {
+            for (uint32_t code = mainTree.LeafParentLink(refitLeaves[i]); code != BVH8::NoPrimitive && quantised;
+                 code = nodes[code >> 3].parent) {
+                quantised = QuantiseNode(nodes[code >> 3], mainQuantised[code >> 3]);
+            }
+        }
+    } else if (large) {
+        quantised = QuantiseNodes(mainTree, mainQuantised);
+        quantisedAtBuild = fullBuilds;
+    }
+    if (!quantised) {
         std::vector<BVH8QuantisedNode>().swap(mainQuantised);
     }
+    refitLeaves.clear();
+    refitAll = false;
     queryData = {&mainTree, mainShapes.data(), mainQuantised.empty() ? nullptr : mainQuantised.data(),
                  &deltaTree, deltaShapes.data(), always, large};
 }

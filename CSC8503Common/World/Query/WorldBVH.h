@@ -163,8 +163,12 @@ namespace NCL::CSC8503 {
 
         std::vector<Tracking> tracking;  // by world handle
         BVH8 mainTree;
-        // mainTree's nodes quantised, remade by PublishQueryData past LargeStructureBytes, else empty.
+        // mainTree's nodes quantised past LargeStructureBytes, else empty: remade in full after a
+        // full rebuild, else along the parent chains of the leaf blocks the last refit changed.
         std::vector<BVH8QuantisedNode> mainQuantised;
+        std::vector<uint32_t> refitLeaves;  // the last refit's leaf blocks (Update to PublishQueryData)
+        bool refitAll = false;              // the last refit changed too many to follow one by one
+        uint64_t quantisedAtBuild = 0;      // fullBuilds when mainQuantised was last made in full
         std::vector<SlotShape> mainShapes;  // slot -> shape and object; object nullptr for padding or removed
         BVH8 deltaTree;
         std::vector<GameObject*> deltaObjects;  // slot -> object (after the last delta build) then new ones
