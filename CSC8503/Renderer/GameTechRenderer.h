@@ -122,7 +122,7 @@ namespace NCL::CSC8503 {
         Rendering::Status Init();
 
         struct DrawItem {
-            const GameObject* object;
+            const GameObject* object = nullptr;
             const Rendering::OGLMesh* mesh = nullptr;        // as the camera sees it (ChooseDetail)
             const Rendering::OGLMesh* shadowMesh = nullptr;  // as the light sees it
             Maths::Matrix4 model;

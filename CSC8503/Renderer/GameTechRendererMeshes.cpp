@@ -62,7 +62,8 @@ std::vector<GameTechRenderer::DrawItem> GameTechRenderer::CollectDrawItems(const
         const Transform& t = o.GetTransform();
         const Matrix4 translation = Matrix4::Translation(t.GetPosition());
         const Matrix4 placed = d.rotates ? translation * Matrix4(t.GetOrientation()) : translation;
-        DrawItem item{&o};
+        DrawItem item;
+        item.object = &o;
         item.shape = d.shape;
         switch (d.shape) {
             case VolumeDrawing::Shape::Cube:

@@ -79,7 +79,9 @@ TEST(MeshGeneration, SlicesFor_FewestLevelsWithinTheBound) {
         const int n = MeshGeneration::SlicesFor(r, 0.25f);
         EXPECT_LE(sag(r, n), 0.25f);
         for (size_t i = 1; i < std::size(MeshGeneration::SliceLevels); ++i) {
-            if (MeshGeneration::SliceLevels[i] == n) EXPECT_GT(sag(r, MeshGeneration::SliceLevels[i - 1]), 0.25f);
+            if (MeshGeneration::SliceLevels[i] == n) {
+                EXPECT_GT(sag(r, MeshGeneration::SliceLevels[i - 1]), 0.25f);
+            }
         }
     }
     // 3 px: 6 slices leave 3 (1 - cos 30 deg) = 0.40 px, 8 leave 0.23 px.

@@ -157,7 +157,9 @@ namespace RenderPassSkipTests {
             const Image kept = pick(*renderer);
             EXPECT_EQ(renderer->PickPassesDrawn() - before, step.pickPasses);
             EXPECT_TRUE(kept.rgba == fresh().rgba) << "the kept pick map differs from a fresh renderer's";
-            if (step.pickPasses > 0 && !previous.rgba.empty()) EXPECT_FALSE(kept.rgba == previous.rgba);
+            if (step.pickPasses > 0 && !previous.rgba.empty()) {
+                EXPECT_FALSE(kept.rgba == previous.rgba);
+            }
             previous = kept;
         }
     }
