@@ -82,7 +82,9 @@ def demo_output(demo, src, work):
                     fail("line %d attaches %s, which does not exist" % (n, attached))
     attachments = re.findall(r"\[\[ATTACHMENT\|([^\]]+)\]\]", open(path, encoding="utf-8").read())
     if sorted(os.path.basename(a) for a in attachments) != sorted(
-            ["default-scene.actual.png", "default-scene.expected.png", "default-scene.diff.png"]):
+            # report-run.txt's failing check (line 17) is its second `expect image` of
+            # default-scene.png, so its pictures take the second stem: default-scene-2.
+            ["default-scene-2.actual.png", "default-scene-2.expected.png", "default-scene-2.diff.png"]):
         fail("attachments %s, expected the failed image check's three pictures" % attachments)
     if total > float(suite.get("time")) + 1e-6:
         fail("testcase times add up to %.6f, more than the suite's %s" % (total, suite.get("time")))
