@@ -113,6 +113,20 @@ namespace NCL::CSC8503::Grader {
             ::raise(sig);
         }
 
+        // Bytes of address space this process maps now (/proc/self/statm's first field); 0 if
+        // it cannot be read. Plain reads: it runs in the child between fork and the section.
+        rlim_t AddressSpaceInUse() {
+            const int fd = ::open("/proc/self/statm", O_RDONLY | O_CLOEXEC);
+            if (fd < 0) return 0;
+            char text[64] = {};
+            const ssize_t n = ::read(fd, text, sizeof text - 1);
+            ::close(fd);
+            if (n <= 0) return 0;
+            rlim_t pages = 0;
+            for (const char* c = text; *c >= '0' && *c <= '9'; ++c) pages = pages * 10 + static_cast<rlim_t>(*c - '0');
+            return pages * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE));
+        }
+
         void CatchFatalSignals(bool sanitized) {
             static char altStack[1 << 16];
             stack_t ss{};
@@ -265,7 +279,9 @@ namespace NCL::CSC8503::Grader {
                 SetLimit(RLIMIT_CPU, cpu, cpu + 1);
                 SetLimit(RLIMIT_CORE, 0, 0);
                 if (!limits.sanitized) {
-                    const rlim_t bytes = static_cast<rlim_t>(limits.addressSpaceMiB) << 20;
+                    // On top of what the grader already maps: an ASan build of it reserves
+                    // terabytes of shadow at start, which an absolute limit would forbid.
+                    const rlim_t bytes = AddressSpaceInUse() + (static_cast<rlim_t>(limits.addressSpaceMiB) << 20);
                     SetLimit(RLIMIT_AS, bytes, bytes);
                 }
                 itimerval wall{};  // SIGALRM at the section's limit (the parent kills 1 s later)
@@ -368,6 +384,18 @@ namespace NCL::CSC8503::Grader {
             } else {
                 r.report.got = "the process exited with code " + std::to_string(WEXITSTATUS(status)) + in +
                                " (exit() called, or a sanitizer stopped it)";
+            }
+            // A grader built with ASan: its allocator reports the address-space limit and exits
+            // instead of throwing std::bad_alloc.
+            if (sig == 0 && (printed.find("AddressSanitizer: out of memory") != std::string::npos ||
+                             printed.find("AddressSanitizer failed to allocate") != std::string::npos ||
+                             printed.find("ERROR: Failed to mmap") != std::string::npos)) {
+                r.status = CheckStatus::OutOfMemory;
+                r.report.name = "allocation failed";
+                r.report.got = "AddressSanitizer: out of memory: the memory limit (" +
+                               std::to_string(limits.addressSpaceMiB) + " MiB of address space) was reached" + in;
+                result.stopped = r.report.got;
+                break;  // as for std::bad_alloc: the next check would allocate again
             }
             const SanitizerFinding s = FindSanitizerReport(printed, limits.studentDir);
             if (!s.headline.empty()) {

@@ -22,7 +22,7 @@ function(ncl_grader_test name folder)
     add_test(NAME Grader.${name} COMMAND ${Python3_EXECUTABLE} ${check} grade $<TARGET_FILE:grade-${name}> ${name} ${out}
                                          ${PROJECT_SOURCE_DIR})
     set_tests_properties(Grader.${name} PROPERTIES TIMEOUT 120 FIXTURES_SETUP grader-runs
-                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:verify_asan_link_order=0:allocator_may_return_null=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endfunction()
 
 # A graded folder made in the build tree: the template's four files (what the student starts with,
