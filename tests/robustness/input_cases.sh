@@ -103,7 +103,8 @@ print(json.dumps({'objects': [{'name': 'o%d' % i, 'volume': {'type': 'Sphere', '
         run_script 2 "script.txt:3:1: expect image's failure picture 'g.actual.png' is also written by line 2" \
             $'wait 1\nscreenshot g.actual.png\nexpect image sub/g.png\n'; no_output
         # Two 32x32 goldens against a 64x64 frame: each fails with an actual and an expected picture.
-        mkdir a b && OUT=goldens run_script 0 "updated golden" $'window 32 32\nwait 1\nexpect image a/g.png\nexpect image b/g.png\n' --update-goldens
+        # The goldens are made here (CI=true refuses --update-goldens, which protects shipped goldens).
+        mkdir a b && (unset CI; OUT=goldens run_script 0 "updated golden" $'window 32 32\nwait 1\nexpect image a/g.png\nexpect image b/g.png\n' --update-goldens) || exit 1
         run_script 1 "wrote out/g-2.actual.png" $'wait 1\nexpect image a/g.png\nexpect image b/g.png\n' --report
         [ -f out/g.actual.png ] && [ -f out/g-2.actual.png ] || fail "the two failures do not have a picture each"
         grep -qF 'g.actual.png' out/report.html && grep -qF 'g-2.actual.png' out/report.html || fail "the report does not show both"
@@ -122,9 +123,10 @@ print(json.dumps({'objects': [{'name': 'o%d' % i, 'volume': {'type': 'Sphere', '
         done
         # A 255-byte golden name is written by --update-goldens (its temporary name is short).
         name=$(printf 'g%.0s' $(seq 1 251)).png
-        run_script 0 "updated golden $name" "wait 1
+        # Made here, so CI=true (which refuses --update-goldens for shipped goldens) is unset.
+        (unset CI; run_script 0 "updated golden $name" "wait 1
 expect image $name
-" --update-goldens
+" --update-goldens) || exit 1
         [ -f "$name" ] || fail "the golden was not written" ;;
     DumpScenePathNotText)
         # A mesh in a folder whose name is not UTF-8 (caf<0xE9>/): a dump that would have to name
