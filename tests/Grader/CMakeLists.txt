@@ -13,6 +13,14 @@ set(check ${CMAKE_CURRENT_SOURCE_DIR}/check_grades.py)
 # Solutions graded as tools/grade.sh --sanitize does (ASan + UBSan): their mistake only shows so.
 set(sanitized_solutions overflow)
 
+# The whole build sanitized (the asan preset): check_grades.py then allows a crash that the
+# sanitizers stop to be named by the function the check called.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    set(sanitized_build 1)
+else()
+    set(sanitized_build 0)
+endif()
+
 function(ncl_grader_test name folder)
     if(name IN_LIST sanitized_solutions)
         ncl_add_grader(grade-${name} "${folder}" SANITIZE)
@@ -22,7 +30,7 @@ function(ncl_grader_test name folder)
     add_test(NAME Grader.${name} COMMAND ${Python3_EXECUTABLE} ${check} grade $<TARGET_FILE:grade-${name}> ${name} ${out}
                                          ${PROJECT_SOURCE_DIR})
     set_tests_properties(Grader.${name} PROPERTIES TIMEOUT 120 FIXTURES_SETUP grader-runs
-                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:verify_asan_link_order=0:allocator_may_return_null=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:verify_asan_link_order=0:allocator_may_return_null=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;NCL_GRADER_SANITIZED_BUILD=${sanitized_build}")
 endfunction()
 
 # A graded folder made in the build tree: the template's four files (what the student starts with,

@@ -18,6 +18,9 @@ import sys
 import time
 import xml.etree.ElementTree as ET
 
+# Set by tests/Grader/CMakeLists.txt when the whole build uses -fsanitize (the asan preset).
+SANITIZED_BUILD = os.environ.get("NCL_GRADER_SANITIZED_BUILD") == "1"
+
 FURTHER = ["layers/*", "sight/*", "debug/*"]
 BEYOND_LISTING_BUGS = ["beyond/first-hit-copy", "beyond/inside-sphere", "beyond/box-leeway",
                        "beyond/plane-distance", "beyond/plane-behind", "beyond/triangle-behind"]
@@ -181,10 +184,15 @@ def grade(exe, name, out, src):
         fail("%s: exit code %d, expected %d" % (name, r.returncode, want["exit"]))
     for k, (status, function) in want.get("status", {}).items():
         c = checks[k]
-        if c["status"] != status or c.get("function") != function:
+        got_function = c.get("function")
+        if SANITIZED_BUILD and status == "crashed" and c["status"] == status and got_function in function:
+            # A grader built with the sanitizers (the asan preset): UBSan or ASan stops a crash
+            # before its signal, so the check names the function it called, not the innermost.
+            got_function = function
+        if c["status"] != status or got_function != function:
             fail("%s: %s is %s in %s, expected %s in %s" % (name, k, c["status"], c.get("function"), status, function))
-        if function not in r.stdout.decode(errors="replace"):
-            fail("%s: the printed grade does not name %s" % (name, function))
+        if c.get("function") not in r.stdout.decode(errors="replace"):
+            fail("%s: the printed grade does not name %s" % (name, c.get("function")))
     if "sanitizer" in want:
         k, headline, text = want["sanitizer"]
         path = os.path.join(g["student"], "CollisionDetection.cpp")
