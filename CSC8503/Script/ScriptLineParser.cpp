@@ -53,7 +53,7 @@ namespace {
     template <std::size_t... I>
     std::optional<ScriptCommand> MakeCommand(std::string_view keyword, std::index_sequence<I...>) {
         std::optional<ScriptCommand> made;
-        ((ScriptCommandKeywords[I] == keyword ? (made.emplace(std::in_place_index<I>), true) : false) || ...);
+        static_cast<void>(((ScriptCommandKeywords[I] == keyword ? (made.emplace(std::in_place_index<I>), true) : false) || ...));
         return made;
     }
 }
