@@ -156,6 +156,8 @@ namespace NCL::CSC8503 {
     struct Overloaded : F... {
         using F::operator()...;
     };
+    template <class... F>
+    Overloaded(F...) -> Overloaded<F...>;  // clang 14 deduces no aggregate template arguments
 
     namespace Detail {
         template <class V>
