@@ -22,15 +22,17 @@ else()
 endif()
 
 function(ncl_grader_test name folder)
+    set(grader_args "")
     if(name IN_LIST sanitized_solutions)
         ncl_add_grader(grade-${name} "${folder}" SANITIZE)
+        set(grader_args "--wall 30 --cpu 20")  # every check crashes, restarts and symbolizes
     else()
         ncl_add_grader(grade-${name} "${folder}")
     endif()
     add_test(NAME Grader.${name} COMMAND ${Python3_EXECUTABLE} ${check} grade $<TARGET_FILE:grade-${name}> ${name} ${out}
                                          ${PROJECT_SOURCE_DIR})
     set_tests_properties(Grader.${name} PROPERTIES TIMEOUT 120 FIXTURES_SETUP grader-runs
-                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:verify_asan_link_order=0:allocator_may_return_null=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;NCL_GRADER_SANITIZED_BUILD=${sanitized_build}")
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:verify_asan_link_order=0:allocator_may_return_null=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;NCL_GRADER_SANITIZED_BUILD=${sanitized_build};NCL_GRADER_ARGS=${grader_args}")
 endfunction()
 
 # A graded folder made in the build tree: the template's four files (what the student starts with,

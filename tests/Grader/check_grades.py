@@ -165,7 +165,10 @@ def grade(exe, name, out, src):
     want = EXPECTED[name]
     folder = os.path.join(out, name)
     t0 = time.monotonic()
-    r = subprocess.run([exe, "--out", folder], stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=110)
+    # NCL_GRADER_ARGS: more grader options (tests/Grader/CMakeLists.txt gives a sanitized solution
+    # longer limits: each crash restarts its section's child and symbolizes a report).
+    extra = os.environ.get("NCL_GRADER_ARGS", "").split()
+    r = subprocess.run([exe, "--out", folder] + extra, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=110)
     seconds = time.monotonic() - t0
     print(r.stdout.decode(errors="replace") + r.stderr.decode(errors="replace"))
     g = load(os.path.join(folder, "grade.json"))
