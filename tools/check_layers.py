@@ -21,9 +21,9 @@ and OutputFolder.cpp; Vector3.h and Vector3.inl). The unit graph (an edge per un
 that includes a file of another) must have no cycle either, inside a module as across modules,
 except within a group of ALLOWED_UNIT_CYCLES below.
 
-Randomness: no source file under CSC8503Common/, Plugins/, CSC8503/, tests/ or tools/ (outside
-tests/layering/fixtures/, whose trees break rules on purpose) may name a std::*_distribution
-outside a comment: the standard fixes std::mt19937's numbers but not any distribution's, so they
+Randomness: no source file under CSC8503Common/, Plugins/, CSC8503/, tests/ or tools/ may name a
+std::*_distribution outside a comment (the layering test writes its failing fixture at
+configure time): the standard fixes std::mt19937's numbers but not any distribution's, so they
 differ between standard libraries; CSC8503Common/Maths/Sampler.h draws the same everywhere.
 
 Includes: only quoted includes count. "X" is looked up first relative to the including file,
@@ -46,7 +46,6 @@ from collections import defaultdict, deque
 
 ROOTS = ("CSC8503Common", "Plugins", "CSC8503")
 RANDOM_ROOTS = ROOTS + ("tests", "tools")       # where the distribution rule looks
-RANDOM_EXEMPT = ("tests/layering/fixtures/",)   # trees that break the rules on purpose
 SOURCE_EXTENSIONS = (".h", ".hpp", ".cpp", ".c", ".inl")
 ENGINE_TIERS = ("Maths", "Collision", "World", "Input", "Debug")  # folders of CSC8503Common
 EVERYTHING = ("Maths", "Collision", "World", "Input", "Debug", "Plugins")
@@ -121,15 +120,13 @@ def within(module, name):
 
 
 def read_tree(root):
-    """{path relative to root: text} of the source files under RANDOM_ROOTS, less RANDOM_EXEMPT."""
+    """{path relative to root: text} of the source files under RANDOM_ROOTS."""
     if not os.path.isdir(root):
         raise TreeError(f"{root}: not a directory")
     files = {}
     for top in (t for t in RANDOM_ROOTS if os.path.isdir(os.path.join(root, t))):
         for folder, dirs, names in os.walk(os.path.join(root, top), onerror=unreadable):
-            here = os.path.relpath(folder, root).replace(os.sep, "/") + "/"
-            dirs[:] = sorted(d for d in dirs if not d.startswith(".")
-                             and not (here + d + "/").startswith(RANDOM_EXEMPT))
+            dirs[:] = sorted(d for d in dirs if not d.startswith("."))
             for name in sorted(n for n in names if n.endswith(SOURCE_EXTENSIONS)):
                 path = os.path.join(folder, name)
                 try:

@@ -1,6 +1,6 @@
 # The layering check, tools/check_layers.py: the repository itself, the README's Layout section,
 # and small fixture trees (fixtures/) each proving that one kind of break is found (tier, module
-# rule, module or unit cycle, std::*_distribution). Each failure
+# rule, module or unit cycle, a standard-library random distribution). Each failure
 # test checks the exit code and the message: expect_exit.py checks both, PASS_REGULAR_EXPRESSION
 # repeats the message for CTest, and its "expect_exit: FAIL" line fails the test either way.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -44,12 +44,23 @@ layering_expect(UnitCycleFails 1
     "unit cycle: Plugins/FileIO/OutputFolder -> Plugins/FileIO/PendingFile -> Plugins/FileIO/OutputFolder .via Plugins/FileIO/OutputFolder.h:2 Plugins/FileIO/PendingFile.cpp:2."
     "layering: FAILED .0 violations, 0 cycles, 1 unit cycles."
     ARGS --root ${LAYERING_FIXTURES}/unitcycle)
-# One use in the engine, one in a test; the names in a // and a /* */ comment are no use.
+# One use in the engine, one in a test; the names in a // and a /* */ comment are no use. The
+# tree is written here, at configure time, with the names spelled in two parts, so that the
+# repository itself names no distribution (the rule it proves holds for this file too).
+set(dist_fixture ${CMAKE_CURRENT_BINARY_DIR}/fixtures/distribution)
+set(d "_distri")
+string(APPEND d "bution")
+file(WRITE ${dist_fixture}/CSC8503Common/Maths/Random.h
+    "#pragma once\n#include <random>\n// Named in a comment (std::normal${d}): not a use.\n"
+    "inline int Digit(std::mt19937& g) { std::uniform_int${d}<int> d(0, 9); return d(g); }\n")
+file(WRITE ${dist_fixture}/tests/Maths/RandomTests.cpp
+    "#include <random>\n/* std::bernoulli${d} in a block comment: not a use. */\n"
+    "float Gauss(std::mt19937& g) {\n    std::normal${d}<float> n(0.0f, 1.0f);\n    return n(g);\n}\n")
 layering_expect(DistributionFails 1
-    "CSC8503Common/Maths/Random.h:4: std::uniform_int_distribution: its numbers differ between standard libraries. draw through CSC8503Common/Maths/Sampler.h"
-    "tests/Maths/RandomTests.cpp:4: std::normal_distribution: "
+    "CSC8503Common/Maths/Random.h:4: std::uniform_int${d}: its numbers differ between standard libraries. draw through CSC8503Common/Maths/Sampler.h"
+    "tests/Maths/RandomTests.cpp:4: std::normal${d}: "
     "layering: FAILED .2 violations, 0 cycles, 0 unit cycles."
-    ARGS --root ${LAYERING_FIXTURES}/distribution)
+    ARGS --root ${dist_fixture})
 layering_expect(AmbiguousFails 1
     "CSC8503/main.cpp:2: \"Vector3.h\" is ambiguous: matches CSC8503Common/Maths/Vector3.h and Plugins/OpenGLRendering/Vector3.h"
     "layering: FAILED .1 violations, 0 cycles."
