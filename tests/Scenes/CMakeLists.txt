@@ -60,7 +60,7 @@ foreach(scene default capsule-forest mesh-maze)
         ARGS ${scripts}/scene-${scene}.txt --scene ${scenes}/${scene}.json --out ${scene_out}/${scene} --size 640x360)
 endforeach()
 
-# Each error row of the README's scene table: exit 2 before the first frame, nothing written.
+# Each error row of docs/scene-files.md's table: exit 2 before the first frame, nothing written.
 set(errors ${CMAKE_CURRENT_SOURCE_DIR}/errors)
 function(ncl_scene_error name file regex)
     ncl_scene_demo_test(SceneError.${name} CODE 2 NO_DIR ${scene_out}/error-${name} STDERR "${regex}"
