@@ -87,16 +87,17 @@ namespace NCL::CSC8503 {
         // (hit[i] = 1 and out[i] written on a hit; hit[i] = 0 and out[i] untouched on a miss). The
         // rays are shared over `threads` threads (0: std::thread::hardware_concurrency(); batches
         // under 1024 rays run on the calling thread). out and hit must hold rays.size() entries
-        // (asserted; in release only the rays that fit are answered). Each run of 16 consecutive
-        // rays is one packet (WorldBVH::ClosestPacket): rays in screen order, or better in 4x4
-        // tiles (RaycastPixels), share one traversal; answers are the same bit for bit.
+        // (asserted; in release only the rays that fit are answered). A run of 64 consecutive rays
+        // that is a coherent screen tile (8x8 pixels, RaycastPixels' order) shares one traversal
+        // (WorldBVH::ClosestTile), as does each coherent run of 16 (a 4x4 tile, or 16 pixels of a
+        // row; WorldBVH::ClosestPacket); answers are the same bit for bit.
         void RaycastClosestBatch(std::span<const Ray> rays, std::span<RayCollision> out, std::span<uint8_t> hit,
                                  const RaycastSettings& settings = {}, int threads = 0) const;
         // The closest hit of the ray through the centre of every pixel of the rectangle [x0, x0 +
         // width) x [y0, y0 + height) of a window of `screenSize` seen by `camera` (BuildRayFromMouse
         // at (x + 0.5, y + 0.5)), into out and hit in row order (width * height entries each;
-        // asserted). The rays are cast as 4x4 tiles, one packet each (WorldBVH::ClosestPacket),
-        // over `threads` as RaycastClosestBatch; each answer is RaycastClosest's for its ray.
+        // asserted). The rays are cast as 8x8 tiles of four 4x4 quads, one packet each
+        // (WorldBVH::ClosestTile), over `threads` as RaycastClosestBatch; each answer is RaycastClosest's for its ray.
         void RaycastPixels(const Camera& camera, const Maths::Vector2& screenSize, int x0, int y0, int width, int height,
                            std::span<RayCollision> out, std::span<uint8_t> hit, const RaycastSettings& settings = {},
                            int threads = 0) const;

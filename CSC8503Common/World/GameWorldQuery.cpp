@@ -53,16 +53,24 @@ void GameWorld::RaycastClosestBatch(std::span<const Ray> rays, std::span<RayColl
     assert(out.size() >= rays.size() && hit.size() >= rays.size());
     const size_t n = std::min({rays.size(), out.size(), hit.size()});
     EnsureAccelerationStructure();
-    // Runs of PacketRays consecutive rays go to the packet query (one traversal when they are
-    // coherent, such as a tile of camera rays; WorldBVH::ClosestPacket); a run holding an invalid
-    // ray, and the tail, go one ray at a time.
+    // Runs of TileRays consecutive rays go to the tile query (one traversal when they are a
+    // coherent screen tile; WorldBVH::ClosestTile), which hands a run that is not one to the packet
+    // query in runs of PacketRays (one traversal when those are coherent; ClosestPacket); a run
+    // holding an invalid ray, and the tail, go one ray at a time.
     const bool packets = settings.maxDistance >= 0.0f;
     const bool interleave = accel.InterleaveBatches();
+    auto allValid = [](std::span<const Ray> group) {
+        return std::all_of(group.begin(), group.end(), [](const Ray& r) { return r.IsValid(); });
+    };
     auto run = [&](size_t begin, size_t end) {
         size_t i = begin;
+        for (; packets && i + WorldBVH::TileRays <= end && allValid(rays.subspan(i, WorldBVH::TileRays));
+             i += WorldBVH::TileRays) {
+            accel.ClosestTile(rays.subspan(i, WorldBVH::TileRays), settings, interleave, &out[i], &hit[i]);
+        }
         for (; packets && i + WorldBVH::PacketRays <= end; i += WorldBVH::PacketRays) {
             const std::span<const Ray> group = rays.subspan(i, WorldBVH::PacketRays);
-            if (std::all_of(group.begin(), group.end(), [](const Ray& r) { return r.IsValid(); })) {
+            if (allValid(group)) {
                 accel.ClosestPacket(group, settings, interleave, &out[i], &hit[i]);
             } else {
                 for (size_t k = i; k < i + WorldBVH::PacketRays; ++k) {
@@ -74,7 +82,7 @@ void GameWorld::RaycastClosestBatch(std::span<const Ray> rays, std::span<RayColl
             hit[i] = RaycastClosest(rays[i], out[i], settings) ? 1 : 0;
         }
     };
-    constexpr size_t Chunk = 256;  // a multiple of PacketRays
+    constexpr size_t Chunk = 256;  // a multiple of TileRays
     size_t workers = threads > 0 ? static_cast<size_t>(threads) : std::max(1u, std::thread::hardware_concurrency());
     workers = std::min(workers, (n + Chunk - 1) / Chunk);
     if (n < 1024 || workers <= 1) {
@@ -108,29 +116,49 @@ void GameWorld::RaycastPixels(const Camera& camera, const NCL::Maths::Vector2& s
     if (n == 0 || out.size() < n || hit.size() < n) {
         return;
     }
-    // The rays in 4x4 tiles (PacketRays), tile after tile; answered as a batch, then put back in
-    // row order. Partial tiles at the right and bottom edges keep the order within the rectangle.
-    static_assert(WorldBVH::PacketRays == 16, "4x4 tiles");
+    // The rays in 8x8 tiles (TileRays), tile after tile, each tile as four 4x4 quads (PacketRays)
+    // in row order, so that a tile the tile query hands on is still four coherent packets; tiles
+    // and quads cut by the rectangle's right and bottom edges are padded with their first ray so
+    // that every tile stays aligned in the batch. Answered as a batch, then put back in row order.
+    static_assert(WorldBVH::TileRays == 64 && WorldBVH::PacketRays == 16, "8x8 tiles of 4x4 quads");
     const CollisionDetection::MouseRayBuilder build(camera, screenSize);
+    constexpr size_t Padding = ~size_t{0};
     std::vector<Ray> rays;
-    std::vector<size_t> index;  // row-major position of each ray
-    rays.reserve(n);
-    index.reserve(n);
-    for (int ty = 0; ty < height; ty += 4) {
-        for (int tx = 0; tx < width; tx += 4) {
-            for (int y = ty; y < std::min(height, ty + 4); ++y) {
-                for (int x = tx; x < std::min(width, tx + 4); ++x) {
-                    const NCL::Maths::Vector2 pixel(static_cast<float>(x0 + x) + 0.5f, static_cast<float>(y0 + y) + 0.5f);
-                    rays.push_back(build.Build(pixel));
-                    index.push_back(static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x));
+    std::vector<size_t> index;  // row-major position of each ray, Padding for a copy
+    const size_t tiles = static_cast<size_t>((width + 7) / 8) * static_cast<size_t>((height + 7) / 8);
+    rays.reserve(tiles * WorldBVH::TileRays);
+    index.reserve(tiles * WorldBVH::TileRays);
+    for (int ty = 0; ty < height; ty += 8) {
+        for (int tx = 0; tx < width; tx += 8) {
+            for (int qy = ty; qy < std::min(height, ty + 8); qy += 4) {
+                for (int qx = tx; qx < std::min(width, tx + 8); qx += 4) {
+                    const size_t quad = rays.size();
+                    for (int y = qy; y < std::min(height, qy + 4); ++y) {
+                        for (int x = qx; x < std::min(width, qx + 4); ++x) {
+                            const NCL::Maths::Vector2 pixel(static_cast<float>(x0 + x) + 0.5f, static_cast<float>(y0 + y) + 0.5f);
+                            rays.push_back(build.Build(pixel));
+                            index.push_back(static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x));
+                        }
+                    }
+                    while (rays.size() - quad < WorldBVH::PacketRays) {
+                        rays.push_back(rays[quad]);
+                        index.push_back(Padding);
+                    }
                 }
+            }
+            while (rays.size() % WorldBVH::TileRays != 0) {
+                rays.push_back(rays[rays.size() - WorldBVH::PacketRays]);
+                index.push_back(Padding);
             }
         }
     }
-    std::vector<RayCollision> tiledOut(n);
-    std::vector<uint8_t> tiledHit(n);
+    std::vector<RayCollision> tiledOut(rays.size());
+    std::vector<uint8_t> tiledHit(rays.size());
     RaycastClosestBatch(rays, tiledOut, tiledHit, settings, threads);
-    for (size_t i = 0; i < n; ++i) {
+    for (size_t i = 0; i < rays.size(); ++i) {
+        if (index[i] == Padding) {
+            continue;
+        }
         hit[index[i]] = tiledHit[i];
         if (tiledHit[i]) {
             out[index[i]] = tiledOut[i];

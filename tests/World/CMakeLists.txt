@@ -4,6 +4,7 @@ ncl_add_test_area(WorldTests
     LayerFilterTests.cpp
     RayCollectorsTests.cpp
     RayQueryPathTests.cpp
+    RayTileQueryTests.cpp
     MouseRayPickTests.cpp
     TransformTests.cpp
     TutorialRaycastTests.cpp

@@ -22,7 +22,7 @@ namespace {
             "  --embree-quality Q  medium (default) or high\n"
             "  --embree-packets P  tiles (default: 4x2 or 4x4 pixels) or rows (8 or 16 consecutive pixels of\n"
             "                      a row): the camera ray packets of the Embree user-geometry rows, and the\n"
-            "                      order ours batch rows get the camera rays in (4x4 tiles, or rows)\n"
+            "                      order ours batch rows get the camera rays in (8x8 tiles of 4x4 quads, or rows)\n"
             "  --batch-interleave M  how ours batch rows walk incoherent rays: auto (default: interleaved\n"
             "                      when the structure passes 32 MiB), always or never\n"
             "  --no-bullet-optimize  leave Bullet's dbvt as built by insertion (default: optimize())\n"

@@ -56,7 +56,7 @@ namespace RaycastBench {
                         X(Speedup(ru[Ours].timing[0], ru[Bullet].timing[0])).c_str());
         }
         std::printf("\nCamera rays (primary rays of the camera, one per pixel), one thread unless said:\n\n");
-        std::printf("| objects | ours | batch, 1 thread (16-ray packets) | batch, 2 threads | Embree user, rtcIntersect1 "
+        std::printf("| objects | ours | batch, 1 thread (64-ray tiles) | batch, 2 threads | Embree user, rtcIntersect1 "
                     "(faster quality) | Embree user, 8-ray packets | Embree user, 16-ray packets | Embree triangles | Bullet "
                     "| ours / Embree user rtcIntersect1 | batch / Embree 8-ray | batch / Embree 16-ray |\n");
         std::printf("|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n");

@@ -49,19 +49,23 @@ namespace RaycastBench {
         constexpr bool batchAvailable = HasBatch<GameWorld>;
 
         // Templates, so that each call is only compiled where it exists.
+        // The batch's answers go to out[k], or to out[order[k]] when an order is given (rays in
+        // tile order; one pass, as the Embree packet rows write theirs).
         template <class W>
         void CastBatch(const W& world, std::span<const NCL::CSC8503::Ray> rays, const RaycastSettings& settings, int threads,
-                       std::vector<RayCollision>& hits, std::vector<std::uint8_t>& found, std::span<RawHit> out) {
+                       std::vector<RayCollision>& hits, std::vector<std::uint8_t>& found, std::span<RawHit> out,
+                       const std::vector<std::size_t>* order = nullptr) {
             if constexpr (HasBatch<W>) {
                 hits.resize(rays.size());
                 found.assign(rays.size(), 0);
                 world.RaycastClosestBatch(rays, std::span<RayCollision>(hits), std::span<std::uint8_t>(found), settings,
                                           threads);
                 for (std::size_t i = 0; i < rays.size(); ++i) {
-                    out[i] = found[i] ? RawHit{reinterpret_cast<std::uintptr_t>(hits[i].node), hits[i].rayDistance} : RawHit{};
+                    out[order ? (*order)[i] : i] =
+                        found[i] ? RawHit{reinterpret_cast<std::uintptr_t>(hits[i].node), hits[i].rayDistance} : RawHit{};
                 }
             } else {
-                (void)world, (void)rays, (void)settings, (void)threads, (void)hits, (void)found, (void)out;
+                (void)world, (void)rays, (void)settings, (void)threads, (void)hits, (void)found, (void)out, (void)order;
             }
         }
 
@@ -98,7 +102,6 @@ namespace RaycastBench {
         std::vector<std::uint8_t> batchFound;
         std::vector<std::size_t> tileOrder;  // SetImage: the position of each tiled ray in the span
         std::vector<Ray> tiledRays;
-        std::vector<RawHit> tiledOut;
         const Ray* tiledFrom = nullptr;  // the span tiledRays was made from
         int tiledWidth = 0;
     };
@@ -186,23 +189,15 @@ namespace RaycastBench {
                 if (impl->tiledFrom != rays.data() || tiled.size() != rays.size() || impl->tiledWidth != imageWidth) {
                     order.clear();
                     tiled.clear();
-                    ForEachPacket<16>(static_cast<long>(rays.size()), imageWidth, true, [&](const long (&index)[16]) {
-                        for (const long i : index) {
-                            if (i >= 0) {
-                                order.push_back(static_cast<std::size_t>(i));
-                                tiled.push_back(rays[static_cast<std::size_t>(i)]);
-                            }
-                        }
+                    ForEachTiledPixel(static_cast<long>(rays.size()), imageWidth, [&](long i) {
+                        order.push_back(static_cast<std::size_t>(i));
+                        tiled.push_back(rays[static_cast<std::size_t>(i)]);
                     });
                     impl->tiledFrom = rays.data();
                     impl->tiledWidth = imageWidth;
                 }
-                impl->tiledOut.resize(rays.size());
-                CastBatch(world, std::span<const Ray>(tiled), settings, threads, impl->batchHits, impl->batchFound,
-                          std::span<RawHit>(impl->tiledOut));
-                for (std::size_t k = 0; k < order.size(); ++k) {
-                    out[order[k]] = impl->tiledOut[k];
-                }
+                CastBatch(world, std::span<const Ray>(tiled), settings, threads, impl->batchHits, impl->batchFound, out,
+                          &order);
                 break;
             }
         }

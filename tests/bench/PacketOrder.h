@@ -32,4 +32,25 @@ namespace RaycastBench {
             cast(index);
         }
     }
+
+    // Calls visit(index) for every pixel of a `width`-pixel image of `total` pixels (whole rows) in
+    // the order GameWorld::RaycastPixels casts them: 8x8 tiles, row after row of tiles, each as
+    // four 4x4 quads in row order, pixels outside the image skipped.
+    template <class Visit>
+    void ForEachTiledPixel(long total, long width, Visit&& visit) {
+        const long h = total / width;
+        for (long ty = 0; ty < h; ty += 8) {
+            for (long tx = 0; tx < width; tx += 8) {
+                for (long qy = ty; qy < ty + 8 && qy < h; qy += 4) {
+                    for (long qx = tx; qx < tx + 8 && qx < width; qx += 4) {
+                        for (long y = qy; y < qy + 4 && y < h; ++y) {
+                            for (long x = qx; x < qx + 4 && x < width; ++x) {
+                                visit(y * width + x);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
 }

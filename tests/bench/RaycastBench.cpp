@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
                                      : o.batchInterleave == "never" ? NCL::CSC8503::BatchInterleave::Never
                                                                     : NCL::CSC8503::BatchInterleave::Auto);
     std::printf("World query path: %s (the forced-path rows run the others on the same world). Batch rows: "
-                "camera rays in 16-ray packets of 4x4 tiles; incoherent runs of 16 walked %s.\n",
+                "camera rays in RaycastPixels' order (8x8 tiles of 4x4 quads, 64-ray packets); incoherent runs of 16 walked %s.\n",
                 RayQueryPathName(bestPath),
                 o.batchInterleave == "always"  ? "interleaved (--batch-interleave always)"
                 : o.batchInterleave == "never" ? "one ray at a time (--batch-interleave never)"

@@ -41,6 +41,21 @@ struct PacketLanes {
         }
     }
 
+    // From the ranges directly: per axis {orgNear, orgFar, invNear, invFar} as (lo, hi) pairs, and
+    // the rows every ray shares.
+    PacketLanes(const float (&range)[3][8], const int (&near)[3], const int (&far)[3]) {
+        using namespace BVHDetail;
+        for (int a = 0; a < 3; ++a) {
+            const float* v = range[a];
+            orgNearLo[a] = Splat(v[0]), orgNearHi[a] = Splat(v[1]);
+            orgFarLo[a] = Splat(v[2]), orgFarHi[a] = Splat(v[3]);
+            invNearLo[a] = Splat(v[4]), invNearHi[a] = Splat(v[5]);
+            invFarLo[a] = Splat(v[6]), invFarHi[a] = Splat(v[7]);
+            nearRow[a] = near[a];
+            farRow[a] = far[a];
+        }
+    }
+
     // Bit i set when box i of the four at `b` (rows `stride` floats apart) may be entered by some
     // ray of the packet within [0, tmax]; the packet's entry distance in tNear[i].
     int Test(const float* b, size_t stride, float tmax, float* tNear) const {

@@ -23,6 +23,9 @@ namespace NCL::CSC8503::WorldBVHDetail {
         // WorldBVH::ClosestPacket's.
         void (*closestPacket)(const QueryData&, const Ray*, int, const RaycastSettings&, bool interleave,
                               RayCollision*, uint8_t*);
+        // Closest for rays[0..count), count <= WorldBVH::TileRays (WorldBVH::ClosestTile).
+        bool (*closestTile)(const QueryData&, const Ray*, int, const RaycastSettings&, bool interleave,
+                            RayCollision*, uint8_t*);
         // closest, adding what it did to the counters (WorldBVH::ClosestCounted).
         bool (*closestCounted)(const QueryData&, const Ray&, const RaycastSettings&, RayCollision&, QueryCounters&);
     };

@@ -51,6 +51,7 @@ namespace NCL::CSC8503::NCL_QUERY_PATH_NAMESPACE {
 #include "SingleRayQuery.inl"
 #include "InterleavedQuery.inl"
 #include "PacketQuery.inl"
+#include "TileQuery.inl"
 }
 
 #if defined(NCL_QUERY_PATH_TARGET)
@@ -63,6 +64,7 @@ namespace NCL::CSC8503::NCL_QUERY_PATH_NAMESPACE {
 
 const NCL::CSC8503::WorldBVHDetail::QueryPathFunctions NCL::CSC8503::WorldBVHDetail::NCL_QUERY_PATH_TABLE{
     &NCL_QUERY_PATH_NAMESPACE::Closest, &NCL_QUERY_PATH_NAMESPACE::Any, &NCL_QUERY_PATH_NAMESPACE::All,
-    &NCL_QUERY_PATH_NAMESPACE::ClosestPacket, &NCL_QUERY_PATH_NAMESPACE::ClosestCounted};
+    &NCL_QUERY_PATH_NAMESPACE::ClosestPacket, &NCL_QUERY_PATH_NAMESPACE::ClosestTile,
+    &NCL_QUERY_PATH_NAMESPACE::ClosestCounted};
 
 #endif

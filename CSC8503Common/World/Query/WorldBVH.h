@@ -128,6 +128,14 @@ namespace NCL::CSC8503 {
         static constexpr size_t PacketRays = 16;
         void ClosestPacket(std::span<const Ray> rays, const RaycastSettings& settings, bool interleave,
                            RayCollision* out, uint8_t* hit) const;
+        // Closest for each of up to TileRays rays, all valid, at once: one traversal for the whole
+        // run when it is a coherent screen tile (more than PacketRays rays, the same direction
+        // signs, within 0.05 rad of each other; TileQuery.inl), else ClosestPacket on each run of
+        // PacketRays. The answers are Closest's bit for bit; hit and out as ClosestPacket's. True
+        // when the run was walked as one tile.
+        static constexpr size_t TileRays = 64;
+        bool ClosestTile(std::span<const Ray> rays, const RaycastSettings& settings, bool interleave,
+                         RayCollision* out, uint8_t* hit) const;
         // Whether a batch's incoherent packets walk interleaved: GetBatchInterleave()
         // (RayQueryPath.h), Auto deciding by the size of the main tree and its shape records.
         bool InterleaveBatches() const;

@@ -32,3 +32,9 @@ void WorldBVH::ClosestPacket(std::span<const Ray> rays, const RaycastSettings& s
     WorldBVHDetail::ActiveQueryPath().closestPacket(queryData, rays.data(), static_cast<int>(rays.size()), settings,
                                                     interleave, out, hit);
 }
+
+bool WorldBVH::ClosestTile(std::span<const Ray> rays, const RaycastSettings& settings, bool interleave,
+                           RayCollision* out, uint8_t* hit) const {
+    return WorldBVHDetail::ActiveQueryPath().closestTile(queryData, rays.data(), static_cast<int>(rays.size()), settings,
+                                                  interleave, out, hit);
+}
