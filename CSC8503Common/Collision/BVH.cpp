@@ -31,21 +31,16 @@ float BVHBox::HalfArea() const {
 }
 
 BVHRay BVHRay::Make(const float origin[3], const float direction[3], float margin) {
-    // Ize 2013, eq. 8: with the far inverse scaled by 1 + 2 gamma(3) the computed far distance is
-    // never below the exact one; gamma(n) = n eps / (1 - n eps), eps = 2^-24.
-    constexpr float eps = std::numeric_limits<float>::epsilon() * 0.5f;
-    constexpr float gamma3 = 3.0f * eps / (1.0f - 3.0f * eps);
-    constexpr float farScale = 1.0f + 2.0f * gamma3 + 4.0f * eps;  // + a few ulps for the scale itself
     BVHRay r{};
     for (int a = 0; a < 3; ++a) {
         const float d = direction[a];
         const bool negative = std::signbit(d);
-        const float inv = std::fabs(d) > 1e-30f ? 1.0f / d : (negative ? -1e30f : 1e30f);
+        const float inv = std::fabs(d) > TinyDirection ? 1.0f / d : (negative ? -HugeInverse : HugeInverse);
         const float toNear = negative ? margin : -margin;  // the near plane is max for a negative d
         r.orgNear[a] = origin[a] - toNear;
         r.orgFar[a] = origin[a] + toNear;
         r.invNear[a] = inv;
-        r.invFar[a] = inv * farScale;
+        r.invFar[a] = inv * FarScale;
         r.nearRow[a] = negative ? a + 3 : a;
         r.farRow[a] = negative ? a : a + 3;
     }

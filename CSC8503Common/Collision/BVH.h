@@ -7,6 +7,7 @@
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -47,6 +48,17 @@ namespace NCL::CSC8503 {
         // `origin` and `direction` finite, direction non-zero (it need not be unit length: the
         // distances are then in units of |direction|). margin >= 0 grows every box tested.
         static BVHRay Make(const float origin[3], const float direction[3], float margin);
+
+        // Make's constants, for its copies that prepare several rays at once (they must agree bit
+        // for bit): a direction component of magnitude at most TinyDirection has inverse
+        // +-HugeInverse (its sign kept); the far inverse is the inverse times FarScale, 1 + 2
+        // gamma(3) (Ize 2013, eq. 8; gamma(n) = n eps / (1 - n eps), eps = 2^-24) plus a few ulps
+        // for the scale itself, so that a computed far distance is never below the exact one.
+        static constexpr float TinyDirection = 1e-30f;
+        static constexpr float HugeInverse = 1e30f;
+        static constexpr float RoundingEps = std::numeric_limits<float>::epsilon() * 0.5f;
+        static constexpr float FarScale =
+            1.0f + 2.0f * (3.0f * RoundingEps / (1.0f - 3.0f * RoundingEps)) + 4.0f * RoundingEps;
     };
 
     // For a large array about to be written in full for the first time (its memory possibly

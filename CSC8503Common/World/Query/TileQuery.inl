@@ -212,6 +212,80 @@ void TraverseTile(const BVH8& bvh, const PacketLanes& packet, TileRayData& rays,
     }
 }
 
+// Fills data's rays [0, count) with PrepareWorldRay's values for rays[0..count) (`first` is ray
+// 0's); false, with data partly filled, as soon as some ray's direction signs differ from ray
+// 0's or its direction lies more than 0.05 rad from ray 0's. The 8-lane paths prepare eight rays
+// at a time with BVHRay::Make's and PrepareWorldRay's operations (IEEE division, the same
+// selections, no fused products), so the values are the same bit for bit.
+bool PrepareTile(const Ray* rays, int count, const BVHRay& first, TileRayData& data) {
+    const auto& d0 = rays[0].GetDirection();
+    constexpr float MinCos = 0.99875f;  // cos 0.05
+#if NCL_QUERY_PATH_LANES == 8
+    constexpr int W = TileVec::Width;
+    const int firstSigns = (first.nearRow[0] == 3 ? 1 : 0) | (first.nearRow[1] == 4 ? 2 : 0) | (first.nearRow[2] == 5 ? 4 : 0);
+    const __m256 signBit = _mm256_set1_ps(-0.0f);
+    for (int base = 0; base < count; base += W) {
+        alignas(32) float p[3][W], dir[3][W];
+        for (int k = 0; k < W; ++k) {
+            const Ray& r = rays[base + k < count ? base + k : 0];
+            const auto& o = r.GetPosition();
+            const auto& d = r.GetDirection();
+            p[0][k] = o.x, p[1][k] = o.y, p[2][k] = o.z;
+            dir[0][k] = d.x, dir[1][k] = d.y, dir[2][k] = d.z;
+        }
+        __m256 pv[3], dv[3];
+        for (int a = 0; a < 3; ++a) {
+            pv[a] = _mm256_load_ps(p[a]);
+            dv[a] = _mm256_load_ps(dir[a]);
+        }
+        const __m256 cosine = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(d0.x), dv[0]),
+                                                          _mm256_mul_ps(_mm256_set1_ps(d0.y), dv[1])),
+                                            _mm256_mul_ps(_mm256_set1_ps(d0.z), dv[2]));
+        if (_mm256_movemask_ps(_mm256_cmp_ps(cosine, _mm256_set1_ps(MinCos), _CMP_GE_OQ)) != 0xFF) {
+            return false;
+        }
+        // PrepareWorldRay: the margin from the origin's largest magnitude.
+        const __m256 largest = _mm256_max_ps(_mm256_max_ps(_mm256_andnot_ps(signBit, pv[0]), _mm256_andnot_ps(signBit, pv[1])),
+                                             _mm256_andnot_ps(signBit, pv[2]));
+        const __m256 margin = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(WorldBoundsGrowth), largest),
+                                            _mm256_set1_ps(WorldBoundsFloor));
+        for (int a = 0; a < 3; ++a) {
+            // BVHRay::Make, per axis.
+            const __m256 negative = _mm256_castsi256_ps(_mm256_srai_epi32(_mm256_castps_si256(dv[a]), 31));
+            const int signs = _mm256_movemask_ps(negative);
+            if (signs != ((firstSigns >> a) & 1 ? 0xFF : 0)) {
+                return false;
+            }
+            const __m256 huge = _mm256_blendv_ps(_mm256_set1_ps(BVHRay::HugeInverse), _mm256_set1_ps(-BVHRay::HugeInverse), negative);
+            const __m256 large = _mm256_cmp_ps(_mm256_andnot_ps(signBit, dv[a]), _mm256_set1_ps(BVHRay::TinyDirection), _CMP_GT_OQ);
+            const __m256 inv = _mm256_blendv_ps(huge, _mm256_div_ps(_mm256_set1_ps(1.0f), dv[a]), large);
+            const __m256 toNear = _mm256_blendv_ps(_mm256_xor_ps(margin, signBit), margin, negative);
+            _mm256_store_ps(data.orgNear[a] + base, _mm256_sub_ps(pv[a], toNear));
+            _mm256_store_ps(data.orgFar[a] + base, _mm256_add_ps(pv[a], toNear));
+            _mm256_store_ps(data.invNear[a] + base, inv);
+            _mm256_store_ps(data.invFar[a] + base, _mm256_mul_ps(inv, _mm256_set1_ps(BVHRay::FarScale)));
+        }
+    }
+    return true;
+#else
+    data.Set(0, first);
+    for (int i = 1; i < count; ++i) {
+        const auto& di = rays[i].GetDirection();
+        if (!(d0.x * di.x + d0.y * di.y + d0.z * di.z >= MinCos)) {
+            return false;
+        }
+        const BVHRay r = PrepareWorldRay(rays[i]);
+        for (int a = 0; a < 3; ++a) {
+            if (r.nearRow[a] != first.nearRow[a]) {
+                return false;
+            }
+        }
+        data.Set(i, r);
+    }
+    return true;
+#endif
+}
+
 // The nearest hit of one ray of a tile, as ClosestHitCollector keeps it (equal distances go to
 // the lower world ID), kept in the caller's arrays: the hit in `best` (written only on a hit),
 // whether there is one in `found`, the reach in `limit`.
@@ -238,19 +312,8 @@ struct TileRayCollector {
 bool ClosestTile(const WorldBVHDetail::QueryData& d, const Ray* rays, int count, const RaycastSettings& settings,
                  bool interleave, RayCollision* out, uint8_t* hit) {
     TileRayData data;
-    bool tile = count > PacketMaxRays;
     const BVHRay first = PrepareWorldRay(rays[0]);
-    const auto& d0 = rays[0].GetDirection();
-    data.Set(0, first);
-    for (int i = 1; i < count && tile; ++i) {
-        const auto& di = rays[i].GetDirection();
-        tile = d0.x * di.x + d0.y * di.y + d0.z * di.z >= 0.99875f;  // cos 0.05
-        const BVHRay r = PrepareWorldRay(rays[i]);
-        for (int a = 0; a < 3; ++a) {
-            tile = tile && r.nearRow[a] == first.nearRow[a];
-        }
-        data.Set(i, r);
-    }
+    const bool tile = count > PacketMaxRays && (PrepareTile)(rays, count, first, data);
     if (!tile) {
         for (int i = 0; i < count; i += PacketMaxRays) {
             ClosestPacket(d, rays + i, std::min(PacketMaxRays, count - i), settings, interleave, out + i, hit + i);

@@ -11,13 +11,8 @@ using namespace NCL::CSC8503;
 using namespace NCL::Maths;
 
 namespace {
-    constexpr float Eps = std::numeric_limits<float>::epsilon();
-    // Growth of every box, relative to the magnitude of its coordinates, and of every ray's margin,
-    // relative to its origin's. The shape tests round at most a few ulps of those magnitudes per
-    // operation (the ray moved into the body frame, products and square roots on the way); 16 ulps
-    // on each side covers them with room to spare, and an absolute floor covers boxes at 0.
-    constexpr float BoxGrowth = 16.0f * Eps;
-    constexpr float AbsoluteFloor = 1e-30f;
+    constexpr float BoxGrowth = WorldBoundsGrowth;
+    constexpr float AbsoluteFloor = WorldBoundsFloor;
 
     bool Finite(const Vector3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 }

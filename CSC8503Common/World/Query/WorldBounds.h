@@ -6,6 +6,8 @@
 #include "BVH.h"
 #include "Ray.h"
 
+#include <limits>
+
 namespace NCL::CSC8503 {
     class GameObject;
 
@@ -20,6 +22,14 @@ namespace NCL::CSC8503 {
     // floor for boxes at 0.
     BoundsKind ObjectWorldBox(const GameObject& o, BVHBox& box);
 
-    // The ray prepared for traversal, its margin grown by the same relative amount at its origin.
+    // Growth of every box, relative to the magnitude of its coordinates, and of every ray's margin,
+    // relative to its origin's. The shape tests round at most a few ulps of those magnitudes per
+    // operation (the ray moved into the body frame, products and square roots on the way); 16 ulps
+    // on each side covers them with room to spare, and an absolute floor covers boxes at 0.
+    inline constexpr float WorldBoundsGrowth = 16.0f * std::numeric_limits<float>::epsilon();
+    inline constexpr float WorldBoundsFloor = 1e-30f;
+
+    // The ray prepared for traversal: BVHRay::Make with the margin WorldBoundsGrowth *
+    // max(|origin.x|, |origin.y|, |origin.z|) + WorldBoundsFloor.
     BVHRay PrepareWorldRay(const Ray& r);
 }
