@@ -71,6 +71,10 @@ namespace RaycastBench {
         // RaycastClosest's work on each ray (WorldBVH::ClosestCounted, the same path and walk), outside
         // the timed loops.
         RayCounts Count(std::span<const Ray> rays) const;
+        // The batch's work on the same rays: with SetImage, in RaycastPixels' order, each run of 64
+        // through WorldBVH::ClosestTileCounted (a tile's nodes and leaf blocks counted once for its
+        // rays; a run that is no tile, and the tail, one ray at a time); else as Count.
+        RayCounts CountBatch(std::span<const Ray> rays) const;
         // Whether GameWorld has a batch closest-hit call (detected at compile time).
         static bool HasBatch();
         // A description of the batch call used, or why there is none.

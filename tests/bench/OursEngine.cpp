@@ -218,6 +218,34 @@ namespace RaycastBench {
         return out;
     }
 
+    RayCounts OursEngine::CountBatch(std::span<const Ray> rays) const {
+        if (imageWidth <= 0 || rays.size() % static_cast<std::size_t>(imageWidth) != 0) {
+            return Count(rays);
+        }
+        std::vector<Ray> tiled;
+        tiled.reserve(rays.size());
+        ForEachTiledPixel(static_cast<long>(rays.size()), imageWidth,
+                          [&](long i) { tiled.push_back(rays[static_cast<std::size_t>(i)]); });
+        WorldBVHDetail::QueryCounters c;
+        RayCollision out[WorldBVH::TileRays];
+        std::uint8_t hit[WorldBVH::TileRays];
+        std::size_t i = 0;
+        for (; i + WorldBVH::TileRays <= tiled.size(); i += WorldBVH::TileRays) {
+            impl->world.Structure().ClosestTileCounted(std::span<const Ray>(tiled).subspan(i, WorldBVH::TileRays),
+                                                       impl->settings, out, hit, c);
+        }
+        for (; i < tiled.size(); ++i) {
+            impl->world.Structure().ClosestCounted(tiled[i], impl->settings, out[0], c);
+        }
+        RayCounts counts;
+        counts.rays = rays.size();
+        counts.nodes = c.walk.nodes;
+        counts.leaves = c.walk.leaves;
+        counts.boxPassed = c.walk.primitives;
+        counts.shapeTests = c.shapeTests;
+        return counts;
+    }
+
     int OursEngine::Resolve(std::uintptr_t handle) const {
         return handle ? reinterpret_cast<const GameObject*>(handle)->GetWorldID() : -1;
     }

@@ -344,7 +344,7 @@ int main(int argc, char** argv) {
         if (o.counts) {
             // Outside the timed passes: the same rays each engine was timed on (origin outside).
             std::fprintf(stderr, "[%s] counting the work per ray ...\n", CountName(n).c_str());
-            for (const int e : {static_cast<int>(Ours), static_cast<int>(UserMedium), static_cast<int>(UserHigh),
+            for (const int e : {static_cast<int>(Ours), static_cast<int>(Batch1), static_cast<int>(UserMedium), static_cast<int>(UserHigh),
                                 static_cast<int>(UserMedium8), static_cast<int>(UserHigh8),
                                 static_cast<int>(UserMedium16), static_cast<int>(UserHigh16)}) {
                 const Schedule::Slot& slot = schedule.slots[e];
@@ -355,7 +355,9 @@ int main(int argc, char** argv) {
                     const RaySets& sets = library.Get(slot.key[s]);
                     const std::span<const Ray> rays(sets.rest.rays);
                     configure(e, s, sets.inside.rays.empty());
-                    r.counts[e][s] = e == Ours ? ours.Count(rays) : user[BuildOf(e) - UserMedium]->Count(rays);
+                    r.counts[e][s] = e == Ours     ? ours.Count(rays)
+                                     : e == Batch1 ? ours.CountBatch(rays)
+                                                   : user[BuildOf(e) - UserMedium]->Count(rays);
                 }
             }
             r.counted = true;

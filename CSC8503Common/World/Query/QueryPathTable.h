@@ -28,6 +28,9 @@ namespace NCL::CSC8503::WorldBVHDetail {
                             RayCollision*, uint8_t*);
         // closest, adding what it did to the counters (WorldBVH::ClosestCounted).
         bool (*closestCounted)(const QueryData&, const Ray&, const RaycastSettings&, RayCollision&, QueryCounters&);
+        // closestTile, adding what it did to the counters (WorldBVH::ClosestTileCounted).
+        bool (*closestTileCounted)(const QueryData&, const Ray*, int, const RaycastSettings&, RayCollision*, uint8_t*,
+                                   QueryCounters&);
     };
     extern const QueryPathFunctions BaselinePath;
 #if NCL_RAY_QUERY_X86_PATHS

@@ -146,9 +146,11 @@ struct alignas(32) TileRayData {
 };
 
 // Walks the tree once for the tile: fn(ray, slot, rays.tmax[ray]) for every slot ray `ray` would
-// visit on its own (and perhaps others).
-template <class Fn>
-void TraverseTile(const BVH8& bvh, const PacketLanes& packet, TileRayData& rays, Fn&& fn) {
+// visit on its own (and perhaps others). With Count, adds to *counters the nodes and leaf blocks
+// the tile tested and the (ray, box) pairs that passed.
+template <bool Count, class Fn>
+void TraverseTile(const BVH8& bvh, const PacketLanes& packet, TileRayData& rays, Fn&& fn,
+                  BVH8::TraversalCounters* counters) {
     if (bvh.IsEmpty()) {
         return;
     }
@@ -164,6 +166,9 @@ void TraverseTile(const BVH8& bvh, const PacketLanes& packet, TileRayData& rays,
     for (;;) {
         if (ref >= 0) {
             const BVH8::Node& node = nodes[static_cast<uint32_t>(ref)];
+            if constexpr (Count) {
+                ++counters->nodes;
+            }
             uint32_t mask = packet.TestNode(node, reach, tn);
             if (mask != 0) {
                 Entry hit[Width];
@@ -184,12 +189,18 @@ void TraverseTile(const BVH8& bvh, const PacketLanes& packet, TileRayData& rays,
             alignas(32) float ln[4];
             // The boxes some ray may enter; each against every ray.
             uint32_t boxes = static_cast<uint32_t>(packet.Test(&leaves[leaf].bounds[0][0], 4, reach, ln));
+            if constexpr (Count) {
+                ++counters->leaves;
+            }
             bool visited = false;
             for (; boxes != 0; boxes &= boxes - 1) {
                 const uint32_t box = static_cast<uint32_t>(__builtin_ctz(boxes));
                 for (int g = 0; g < rays.vectors; ++g) {
                     for (uint32_t m = rays.TestBox(leaves[leaf], box, g); m != 0; m &= m - 1) {
                         const int r = g * TileVec::Width + __builtin_ctz(m);
+                        if constexpr (Count) {
+                            ++counters->primitives;
+                        }
                         fn(r, leaf * 4 + box, rays.tmax[r]);
                         visited = true;
                     }
@@ -309,11 +320,19 @@ struct TileRayCollector {
 // packet when the rays allow it: more than PacketMaxRays of them, every direction component with
 // the same sign across the tile and the directions within 0.05 rad of the first; otherwise as
 // runs of PacketMaxRays through ClosestPacket (`interleave` as its). True when walked as one packet.
-bool ClosestTile(const WorldBVHDetail::QueryData& d, const Ray* rays, int count, const RaycastSettings& settings,
-                 bool interleave, RayCollision* out, uint8_t* hit) {
+// With Count, adds what it did to *counters.
+template <bool Count>
+bool ClosestTileImpl(const WorldBVHDetail::QueryData& d, const Ray* rays, int count, const RaycastSettings& settings,
+                     bool interleave, RayCollision* out, uint8_t* hit, WorldBVHDetail::QueryCounters* counters) {
     TileRayData data;
     const BVHRay first = PrepareWorldRay(rays[0]);
     const bool tile = count > PacketMaxRays && (PrepareTile)(rays, count, first, data);
+    if (!tile && Count) {
+        for (int i = 0; i < count; ++i) {
+            hit[i] = ClosestCounted(d, rays[i], settings, out[i], *counters) ? 1 : 0;
+        }
+        return false;
+    }
     if (!tile) {
         for (int i = 0; i < count; i += PacketMaxRays) {
             ClosestPacket(d, rays + i, std::min(PacketMaxRays, count - i), settings, interleave, out + i, hit + i);
@@ -330,6 +349,9 @@ bool ClosestTile(const WorldBVHDetail::QueryData& d, const Ray* rays, int count,
     }
     auto visit = [&](int r, const WorldBVHDetail::SlotShape& s, float& t) {
         TileRayCollector collector{out[r], hit[r], bestID[r], t};
+        if constexpr (Count) {
+            counters->shapeTests += filter.Passes(s.filterBits, s.object) ? 1u : 0u;
+        }
         Offer(filter, rays[r], s, settings.hitFromInside, collector, t);
     };
     for (GameObject* o : d.always) {
@@ -346,7 +368,21 @@ bool ClosestTile(const WorldBVHDetail::QueryData& d, const Ray* rays, int count,
             }
         };
     };
-    (TraverseTile)(*d.deltaTree, packet, data, onSlot(d.deltaShapes));
-    (TraverseTile)(*d.mainTree, packet, data, onSlot(d.mainShapes));
+    BVH8::TraversalCounters* walk = Count ? &counters->walk : nullptr;
+    (TraverseTile<Count>)(*d.deltaTree, packet, data, onSlot(d.deltaShapes), walk);
+    (TraverseTile<Count>)(*d.mainTree, packet, data, onSlot(d.mainShapes), walk);
     return true;
+}
+
+bool ClosestTile(const WorldBVHDetail::QueryData& d, const Ray* rays, int count, const RaycastSettings& settings,
+                 bool interleave, RayCollision* out, uint8_t* hit) {
+    return ClosestTileImpl<false>(d, rays, count, settings, interleave, out, hit, nullptr);
+}
+
+// ClosestTile, adding to `counters` what the tile's walk did (nodes and leaf blocks once per tile,
+// (ray, box) passes and shape tests per ray); a run that is not a tile is walked and counted one
+// ray at a time (ClosestCounted).
+bool ClosestTileCounted(const WorldBVHDetail::QueryData& d, const Ray* rays, int count, const RaycastSettings& settings,
+                        RayCollision* out, uint8_t* hit, WorldBVHDetail::QueryCounters& counters) {
+    return ClosestTileImpl<true>(d, rays, count, settings, false, out, hit, &counters);
 }

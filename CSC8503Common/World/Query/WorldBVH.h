@@ -136,6 +136,11 @@ namespace NCL::CSC8503 {
         static constexpr size_t TileRays = 64;
         bool ClosestTile(std::span<const Ray> rays, const RaycastSettings& settings, bool interleave,
                          RayCollision* out, uint8_t* hit) const;
+        // ClosestTile, adding what it did to `counters`: for a tile its nodes and leaf blocks (once
+        // for the tile), the (ray, box) pairs that passed and the shape tests; a run that is not a
+        // tile as ClosestCounted one ray at a time. For measurements.
+        bool ClosestTileCounted(std::span<const Ray> rays, const RaycastSettings& settings, RayCollision* out,
+                                uint8_t* hit, WorldBVHDetail::QueryCounters& counters) const;
         // Whether a batch's incoherent packets walk interleaved: GetBatchInterleave()
         // (RayQueryPath.h), Auto deciding by the size of the main tree and its shape records.
         bool InterleaveBatches() const;

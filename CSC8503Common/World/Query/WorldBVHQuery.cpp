@@ -38,3 +38,9 @@ bool WorldBVH::ClosestTile(std::span<const Ray> rays, const RaycastSettings& set
     return WorldBVHDetail::ActiveQueryPath().closestTile(queryData, rays.data(), static_cast<int>(rays.size()), settings,
                                                   interleave, out, hit);
 }
+
+bool WorldBVH::ClosestTileCounted(std::span<const Ray> rays, const RaycastSettings& settings, RayCollision* out,
+                                  uint8_t* hit, WorldBVHDetail::QueryCounters& counters) const {
+    return WorldBVHDetail::ActiveQueryPath().closestTileCounted(queryData, rays.data(), static_cast<int>(rays.size()),
+                                                                settings, out, hit, counters);
+}
