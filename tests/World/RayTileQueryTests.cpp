@@ -86,6 +86,36 @@ namespace RayTileQueryTests {
         RecordProperty("hits", hits);
     }
 
+    // Rectangles smaller than a tile or a quad, and thin ones: every pixel answered once, in row
+    // order, nothing written past the rectangle.
+    TEST(RayTileQuery, SmallAndThinRectanglesAnswerEveryPixel) {
+        TileWorld w(7305u, 300);
+        const NCL::CSC8503::Camera camera(-10.0f, 20.0f, Vector3(12.0f, 15.0f, 45.0f));
+        const NCL::Maths::Vector2 screen(640.0f, 360.0f);
+        const RaycastSettings settings;
+        const int sizes[][2] = {{1, 1}, {3, 1}, {1, 5}, {4, 4}, {5, 3}, {8, 8}, {9, 8}, {8, 9}, {17, 2}, {2, 17}, {70, 1}};
+        for (const auto& size : sizes) {
+            const int width = size[0], height = size[1];
+            std::vector<RayCollision> out(size_t(width * height) + 1);
+            std::vector<uint8_t> hit(size_t(width * height) + 1, 2);
+            w.world.RaycastPixels(camera, screen, 300, 150, width, height, out, hit, settings, 1);
+            ASSERT_EQ(hit[size_t(width * height)], 2) << width << "x" << height << ": written past the rectangle";
+            for (int y = 0; y < height; ++y) {
+                for (int x = 0; x < width; ++x) {
+                    const size_t i = size_t(y) * size_t(width) + size_t(x);
+                    const Ray ray = NCL::CSC8503::CollisionDetection::BuildRayFromMouse(
+                        camera, NCL::Maths::Vector2(float(300 + x) + 0.5f, float(150 + y) + 0.5f), screen);
+                    RayCollision want;
+                    const bool found = w.world.RaycastClosest(ray, want, settings);
+                    ASSERT_EQ(hit[i], found ? 1 : 0) << width << "x" << height << " pixel " << x << "," << y;
+                    if (found) {
+                        ASSERT_TRUE(IdenticalBits(out[i], want)) << width << "x" << height << " pixel " << x << "," << y;
+                    }
+                }
+            }
+        }
+    }
+
     // The same window's 8x8 tiles, each given to the structure directly: nearly all must be walked
     // as one tile (else the test above checked the fallback only), and a run of incoherent rays
     // must not be.
