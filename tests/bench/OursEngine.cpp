@@ -54,7 +54,7 @@ namespace RaycastBench {
         template <class W>
         void CastBatch(const W& world, std::span<const NCL::CSC8503::Ray> rays, const RaycastSettings& settings, int threads,
                        std::vector<RayCollision>& hits, std::vector<std::uint8_t>& found, std::span<RawHit> out,
-                       const std::vector<std::size_t>* order = nullptr) {
+                       const std::vector<std::uint32_t>* order = nullptr) {
             if constexpr (HasBatch<W>) {
                 hits.resize(rays.size());
                 found.assign(rays.size(), 0);
@@ -100,7 +100,7 @@ namespace RaycastBench {
         std::vector<RayCollision> exhaustiveHits;
         std::vector<RayCollision> batchHits;
         std::vector<std::uint8_t> batchFound;
-        std::vector<std::size_t> tileOrder;  // SetImage: the position of each tiled ray in the span
+        std::vector<std::uint32_t> tileOrder;  // SetImage: the position of each tiled ray in the span
         std::vector<Ray> tiledRays;
         const Ray* tiledFrom = nullptr;  // the span tiledRays was made from
         int tiledWidth = 0;
@@ -184,13 +184,13 @@ namespace RaycastBench {
                     CastBatch(world, rays, settings, threads, impl->batchHits, impl->batchFound, out);
                     break;
                 }
-                std::vector<std::size_t>& order = impl->tileOrder;
+                std::vector<std::uint32_t>& order = impl->tileOrder;
                 std::vector<Ray>& tiled = impl->tiledRays;
                 if (impl->tiledFrom != rays.data() || tiled.size() != rays.size() || impl->tiledWidth != imageWidth) {
                     order.clear();
                     tiled.clear();
                     ForEachTiledPixel(static_cast<long>(rays.size()), imageWidth, [&](long i) {
-                        order.push_back(static_cast<std::size_t>(i));
+                        order.push_back(static_cast<std::uint32_t>(i));
                         tiled.push_back(rays[static_cast<std::size_t>(i)]);
                     });
                     impl->tiledFrom = rays.data();

@@ -236,19 +236,22 @@ bool PrepareTile(const Ray* rays, int count, const BVHRay& first, TileRayData& d
     const int firstSigns = (first.nearRow[0] == 3 ? 1 : 0) | (first.nearRow[1] == 4 ? 2 : 0) | (first.nearRow[2] == 5 ? 4 : 0);
     const __m256 signBit = _mm256_set1_ps(-0.0f);
     for (int base = 0; base < count; base += W) {
-        alignas(32) float p[3][W], dir[3][W];
+        // The eight rays' values by lane (the tail repeats ray 0), put together in registers: eight
+        // scalar stores read back as one vector would stall on store forwarding.
+        const Ray* r[W];
         for (int k = 0; k < W; ++k) {
-            const Ray& r = rays[base + k < count ? base + k : 0];
-            const auto& o = r.GetPosition();
-            const auto& d = r.GetDirection();
-            p[0][k] = o.x, p[1][k] = o.y, p[2][k] = o.z;
-            dir[0][k] = d.x, dir[1][k] = d.y, dir[2][k] = d.z;
+            r[k] = &rays[base + k < count ? base + k : 0];
         }
-        __m256 pv[3], dv[3];
-        for (int a = 0; a < 3; ++a) {
-            pv[a] = _mm256_load_ps(p[a]);
-            dv[a] = _mm256_load_ps(dir[a]);
-        }
+        auto lanes = [&r](auto field) {
+            return _mm256_setr_ps(field(*r[0]), field(*r[1]), field(*r[2]), field(*r[3]), field(*r[4]), field(*r[5]),
+                                  field(*r[6]), field(*r[7]));
+        };
+        const __m256 pv[3] = {lanes([](const Ray& x) { return x.GetPosition().x; }),
+                              lanes([](const Ray& x) { return x.GetPosition().y; }),
+                              lanes([](const Ray& x) { return x.GetPosition().z; })};
+        const __m256 dv[3] = {lanes([](const Ray& x) { return x.GetDirection().x; }),
+                              lanes([](const Ray& x) { return x.GetDirection().y; }),
+                              lanes([](const Ray& x) { return x.GetDirection().z; })};
         const __m256 cosine = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(d0.x), dv[0]),
                                                           _mm256_mul_ps(_mm256_set1_ps(d0.y), dv[1])),
                                             _mm256_mul_ps(_mm256_set1_ps(d0.z), dv[2]));
