@@ -14,6 +14,7 @@ add_library(CSC8503Collision STATIC
     OBJLoader.cpp
     Ray.cpp
     RayPrimitives.cpp
+    RayQueryPathChoice.cpp
     RayShapes.cpp
     SphereVolume.cpp
     TriangleMesh.cpp

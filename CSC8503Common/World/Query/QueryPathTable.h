@@ -2,16 +2,11 @@
 // The functions of one instruction-set path of the world query (RayQueryPath.h chooses one), and
 // the paths this build holds. Each path is QueryPathUnit.inl compiled in a namespace of its own,
 // in a translation unit that CMake generates (ncl_add_query_path, Query/CMakeLists.txt).
+#include "RayQueryPathChoice.h"
 #include "WorldBVH.h"
 
 #include <cstdint>
 #include <vector>
-
-#if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
-#define NCL_RAY_QUERY_X86_PATHS 1
-#else
-#define NCL_RAY_QUERY_X86_PATHS 0
-#endif
 
 namespace NCL::CSC8503::WorldBVHDetail {
     // WorldBVH's queries on one path, on the data of an up-to-date structure.

@@ -1,25 +1,15 @@
 #pragma once
 // Which instruction-set path the world query (GameWorld's RaycastClosest, RaycastAny, RaycastAll
-// and the batch) runs, and how a batch walks incoherent rays. The paths give bit-identical
-// answers; they differ only in how a node's eight child boxes are tested. Chosen once, at the
-// first query, from the CPU (__builtin_cpu_supports), unless NCL_RAY_QUERY_PATH=baseline|avx2|avx512
-// names another: one this build or this CPU lacks is refused with a line on stderr.
+// and the batch) runs, and how a batch walks incoherent rays. The path is the one choice every
+// query compiled per instruction set follows, made in Collision (RayQueryPathChoice.h:
+// RayQueryPath, SetRayQueryPath, NCL_RAY_QUERY_PATH); QueryPathTable.h holds the world's
+// functions for each.
+#include "RayQueryPathChoice.h"
+
 #include <cstddef>
 #include <cstdint>
 
 namespace NCL::CSC8503 {
-    enum class RayQueryPath : uint8_t { Baseline, AVX2, AVX512 };
-
-    // "baseline" (SSE2 on x86-64), "avx2", "avx512".
-    const char* RayQueryPathName(RayQueryPath p);
-    // Compiled into this build and supported by this CPU.
-    bool RayQueryPathAvailable(RayQueryPath p);
-    // The path queries take now.
-    RayQueryPath ActiveRayQueryPath();
-    // Makes `p` the path every later query takes (tests, benchmarks); false, and nothing changes,
-    // when it is not available. Safe while other threads query: each query reads the choice once.
-    bool SetRayQueryPath(RayQueryPath p);
-
     // How RaycastClosestBatch (and RaycastPixels) answers a run of 16 rays that is not coherent
     // enough for one packet: Never, one ray after the other; Always, their walks interleaved, one
     // node each in turn (InterleavedQuery.inl); Auto (the default), interleaved when the main tree
