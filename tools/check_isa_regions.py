@@ -1,15 +1,18 @@
 #!/usr/bin/env python3
-"""Checks that the world query's instruction-set translation units compiled only their own code
-for their instruction set (CSC8503Common/World/Query/QueryPathUnit.inl says how they are made).
+"""Checks that the instruction-set translation units of the world query and of the triangle-mesh
+query compiled only their own code for their instruction set (CSC8503Common/World/Query/
+QueryPathUnit.inl and CSC8503Common/Collision/TriangleMeshPathUnit.inl say how they are made).
 
-Usage: check_isa_regions.py OBJECT...   (every object of the CSC8503World library; the ones
-named QueryPathAVX2.cpp.o or QueryPathAVX512.cpp.o, which CMake generates with
-ncl_add_query_path, are checked, the rest ignored)
+Usage: check_isa_regions.py OBJECT...   (every object of the CSC8503World and CSC8503Collision
+libraries; the ones named QueryPathAVX2.cpp.o, QueryPathAVX512.cpp.o (ncl_add_query_path),
+TriangleMeshPathAVX2.cpp.o or TriangleMeshPathAVX512.cpp.o (ncl_add_mesh_path), which CMake
+generates, are checked, the rest ignored)
 
 A function the linker may share with other files (a global or weak symbol: an inline function
 or a template instantiation emitted out of line) must hold no AVX instruction unless it belongs
-to the path's own namespace (WorldQueryAVX2::, WorldQueryAVX512::): the linker keeps one copy of
-each shared function for the whole program, and an AVX copy would run on a CPU without AVX.
+to the path's own namespace (WorldQueryAVX2::, WorldQueryAVX512::, MeshQueryAVX2::,
+MeshQueryAVX512::): the linker keeps one copy of each shared function for the whole program, and
+an AVX copy would run on a CPU without AVX.
 As a control, the path's own functions must use the path's registers (ymm for AVX2, the mask
 registers k0-k7 for AVX-512), so the check sees what it is looking for.
 
@@ -20,7 +23,8 @@ import re
 import subprocess
 import sys
 
-PATHS = {"QueryPathAVX2": ("WorldQueryAVX2::", "%ymm"), "QueryPathAVX512": ("WorldQueryAVX512::", "%k")}
+PATHS = {"QueryPathAVX2": ("WorldQueryAVX2::", "%ymm"), "QueryPathAVX512": ("WorldQueryAVX512::", "%k"),
+         "TriangleMeshPathAVX2": ("MeshQueryAVX2::", "%ymm"), "TriangleMeshPathAVX512": ("MeshQueryAVX512::", "%k")}
 AVX_OPERAND = re.compile(r"%[xyz]mm(1[6-9]|2[0-9]|3[01])\b|%[yz]mm\d+|%k[0-7]\b")
 
 
@@ -91,8 +95,8 @@ def main(argv):
                 checked += 1
                 problems += check(obj, namespace, register)
     if checked == 0:
-        print("check_isa_regions: none of the objects is an instruction-set unit (QueryPathAVX2/AVX512)",
-              file=sys.stderr)
+        print("check_isa_regions: none of the objects is an instruction-set unit "
+              "(QueryPathAVX2/AVX512, TriangleMeshPathAVX2/AVX512)", file=sys.stderr)
         return 2
     for p in problems:
         print(p)

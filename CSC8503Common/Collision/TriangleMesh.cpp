@@ -57,6 +57,19 @@ bool TriangleMesh::Create(std::vector<Vector3> vertices, std::vector<std::uint32
     return true;
 }
 
+namespace {
+    const TriangleMeshDetail::MeshPathFunctions& ActiveMeshPath() {
+#if NCL_RAY_QUERY_X86_PATHS
+        switch (ActiveRayQueryPath()) {
+            case RayQueryPath::AVX512: return TriangleMeshDetail::AVX512MeshPath;
+            case RayQueryPath::AVX2: return TriangleMeshDetail::AVX2MeshPath;
+            case RayQueryPath::Baseline: break;
+        }
+#endif
+        return TriangleMeshDetail::BaselineMeshPath;
+    }
+}
+
 bool TriangleMesh::RaycastLocal(const Ray& localRay, RayCollision& collision, bool cullBackFaces) const {
     if (!localRay.IsValid() || tree.IsEmpty() || !(collision.rayDistance >= 0.0f)) {
         return false;
@@ -68,21 +81,7 @@ bool TriangleMesh::RaycastLocal(const Ray& localRay, RayCollision& collision, bo
     const float margin = boxGrowth + 16.0f * std::numeric_limits<float>::epsilon() *
                                          std::max({std::fabs(o.x), std::fabs(o.y), std::fabs(o.z)});
     const CSC8503::BVHRay ray = CSC8503::BVHRay::Make(origin, direction, margin);
-    bool hit = false;
-    float tmax = collision.rayDistance;
-    tree.Traverse(ray, tmax, [&](std::uint32_t slot, float& t) {
-        const std::uint32_t tri = slotTriangle[slot];
-        if (tri != CSC8503::BVH8::NoPrimitive &&
-            CSC8503::CollisionDetection::RayTriangleIntersection(localRay, vertices[indices[3 * tri]],
-                                                                 vertices[indices[3 * tri + 1]],
-                                                                 vertices[indices[3 * tri + 2]], collision,
-                                                                 cullBackFaces)) {
-            hit = true;
-            t = collision.rayDistance;  // boxes beyond the nearest hit so far are skipped
-        }
-        return false;
-    });
-    return hit;
+    return ActiveMeshPath().raycast({&tree, slotTriangle.data(), vertices.data(), indices.data()}, localRay, ray, collision, cullBackFaces);
 }
 
 bool TriangleMesh::RaycastLocalExhaustive(const Ray& localRay, RayCollision& collision, bool cullBackFaces) const {

@@ -1,7 +1,8 @@
 #pragma once
 #include "BVH.h"
-#include "Vector3.h"
 #include "Ray.h"
+#include "TriangleMeshPaths.h"
+#include "Vector3.h"
 
 #include <cstdint>
 #include <span>
@@ -26,7 +27,9 @@ namespace NCL::CSC8503 {
         const Maths::Vector3& BoundsMax() const { return boundsMax; }
 
         // Closest triangle hit of a ray in the mesh's LOCAL space (RayPrimitives.h contract; no
-        // inside; normal faces the ray), through the mesh's BVH; Exhaustive tests every triangle.
+        // inside; normal faces the ray): Exhaustive tests every triangle, RaycastLocal walks the
+        // mesh's BVH on the instruction-set path ActiveRayQueryPath() names (TriangleMeshPaths.h),
+        // with the same distance bit for bit.
         bool RaycastLocal(const Ray& localRay, RayCollision& collision, bool cullBackFaces) const;
         bool RaycastLocalExhaustive(const Ray& localRay, RayCollision& collision, bool cullBackFaces) const;
 

@@ -6,7 +6,10 @@
 
 #include "MeshVolume.h"
 #include "OBJLoader.h"
+#include "RayQueryPathChoice.h"
 
+#include <array>
+#include <bit>
 #include <cstdio>
 #include <random>
 
@@ -167,6 +170,93 @@ namespace RayMeshTestsHelpers {
             }
         }
         EXPECT_GT(hits, 2500);
+    }
+
+    // Bit patterns of a hit, so that -0 and +0, or two NaNs, are told apart.
+    std::array<std::uint32_t, 7> Bits(const RayCollision& c) {
+        return {std::bit_cast<std::uint32_t>(c.rayDistance), std::bit_cast<std::uint32_t>(c.collidedAt.x),
+                std::bit_cast<std::uint32_t>(c.collidedAt.y), std::bit_cast<std::uint32_t>(c.collidedAt.z),
+                std::bit_cast<std::uint32_t>(c.normal.x), std::bit_cast<std::uint32_t>(c.normal.y),
+                std::bit_cast<std::uint32_t>(c.normal.z)};
+    }
+
+    TEST(RayMesh, EveryInstructionSetPath_GivesTheExhaustiveLoopsBits) {
+        // A 24 x 24 height field of unit quads (two triangles each, shared edges) at integer x, y,
+        // and a soup of 500 random triangles over it; rays from above through the grid's vertices
+        // and edge midpoints (where neighbours meet) and random rays. On every path this CPU runs,
+        // RaycastLocal's return, distance and point equal the exhaustive loop's bit for bit, and
+        // every field equals the baseline path's.
+        using NCL::CSC8503::RayQueryPath;
+        std::mt19937 rng(5);
+        NCL::Maths::FloatDistribution height(0.0f, 2.0f), u(-2.0f, 26.0f), small(-1.0f, 1.0f);
+        std::vector<Vector3> v;
+        std::vector<std::uint32_t> idx;
+        constexpr std::uint32_t N = 25;  // vertices per side
+        for (std::uint32_t y = 0; y < N; ++y) {
+            for (std::uint32_t x = 0; x < N; ++x) {
+                v.emplace_back(static_cast<float>(x), static_cast<float>(y), height(rng));
+            }
+        }
+        for (std::uint32_t y = 0; y + 1 < N; ++y) {
+            for (std::uint32_t x = 0; x + 1 < N; ++x) {
+                const std::uint32_t a = y * N + x;
+                idx.insert(idx.end(), {a, a + 1, a + N + 1, a, a + N + 1, a + N});
+            }
+        }
+        for (int t = 0; t < 500; ++t) {
+            const Vector3 centre(u(rng), u(rng), height(rng) * 3.0f);
+            for (int k = 0; k < 3; ++k) {
+                idx.push_back(static_cast<std::uint32_t>(v.size()));
+                v.push_back(centre + Vector3(small(rng), small(rng), small(rng)));
+            }
+        }
+        TriangleMesh mesh;
+        std::string error;
+        ASSERT_TRUE(TriangleMesh::Create(v, idx, mesh, error)) << error;
+
+        std::vector<Ray> rays;
+        for (std::uint32_t y = 0; y < 2 * N - 1; ++y) {
+            for (std::uint32_t x = 0; x < 2 * N - 1; ++x) {
+                rays.emplace_back(Vector3(0.5f * static_cast<float>(x), 0.5f * static_cast<float>(y), 10.0f),
+                                  Vector3(0.0f, 0.0f, -1.0f));
+            }
+        }
+        for (int i = 0; i < 4000; ++i) {
+            rays.emplace_back(Vector3(u(rng), u(rng), 8.0f + height(rng)), Vector3(small(rng), small(rng), -1.0f));
+        }
+
+        struct RestorePath {
+            RayQueryPath initial = NCL::CSC8503::ActiveRayQueryPath();
+            ~RestorePath() { NCL::CSC8503::SetRayQueryPath(initial); }
+        } restore;
+        int hits = 0, paths = 0;
+        for (size_t i = 0; i < rays.size(); ++i) {
+            const bool cull = i % 3 == 0;
+            RayCollision exhaustive = Sentinel(i % 7 == 0 ? 9.0f : kFloatMax);
+            RayCollision baseline = exhaustive;
+            const RayCollision seed = exhaustive;
+            const bool expected = mesh.RaycastLocalExhaustive(rays[i], exhaustive, cull);
+            hits += expected ? 1 : 0;
+            paths = 0;
+            for (RayQueryPath p : {RayQueryPath::Baseline, RayQueryPath::AVX2, RayQueryPath::AVX512}) {
+                if (!NCL::CSC8503::SetRayQueryPath(p)) {
+                    continue;
+                }
+                ++paths;
+                RayCollision c = seed;
+                ASSERT_EQ(mesh.RaycastLocal(rays[i], c, cull), expected) << NCL::CSC8503::RayQueryPathName(p) << " ray " << i;
+                const auto got = Bits(c), want = Bits(exhaustive);
+                ASSERT_TRUE(std::equal(got.begin(), got.begin() + 4, want.begin()))
+                    << NCL::CSC8503::RayQueryPathName(p) << " ray " << i << ": t " << c.rayDistance << " vs "
+                    << exhaustive.rayDistance;
+                if (p == RayQueryPath::Baseline) {
+                    baseline = c;
+                }
+                ASSERT_EQ(got, Bits(baseline)) << NCL::CSC8503::RayQueryPathName(p) << " ray " << i;
+            }
+        }
+        EXPECT_GT(hits, 3000);
+        EXPECT_GE(paths, 1);
     }
 
     TEST(TriangleMeshCreate, RejectsBadInput_WithAReason) {
