@@ -53,7 +53,38 @@ bool TriangleMesh::Create(std::vector<Vector3> vertices, std::vector<std::uint32
             boxes[t].max[k] = hi[k] + out.boxGrowth;
         }
     }
-    out.tree.Build(boxes, out.slotTriangle);
+    std::vector<std::uint32_t> slotTriangle;
+    out.tree.Build(boxes, slotTriangle);
+
+    // RayTriangleIntersection's per-triangle quantities, with its operations, in slot order.
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    out.leaves.assign(out.tree.LeafCount(), TriangleMeshDetail::LeafTriangles{});
+    for (size_t slot = 0; slot < slotTriangle.size(); ++slot) {
+        TriangleMeshDetail::LeafTriangles& block = out.leaves[slot / 4];
+        const size_t i = slot % 4;
+        const std::uint32_t t = slotTriangle[slot];
+        block.triangle[i] = t;
+        Vector3 a, ab, ac, bc, n(nan, nan, nan);
+        if (t != CSC8503::BVH8::NoPrimitive) {
+            a = out.vertices[out.indices[3 * t]];
+            const Vector3& b = out.vertices[out.indices[3 * t + 1]];
+            const Vector3& c = out.vertices[out.indices[3 * t + 2]];
+            ab = b - a;
+            ac = c - a;
+            bc = c - b;
+            n = Vector3::Cross(ab, ac).Normalised();
+            if (!(n.LengthSquared() > 0.5f)) {
+                n = Vector3(nan, nan, nan);  // degenerate: no plane
+            }
+        }
+        for (int k = 0; k < 3; ++k) {
+            block.a[k][i] = a[k];
+            block.n[k][i] = n[k];
+            block.ab[k][i] = ab[k];
+            block.ac[k][i] = ac[k];
+            block.bc[k][i] = bc[k];
+        }
+    }
     return true;
 }
 
@@ -81,7 +112,7 @@ bool TriangleMesh::RaycastLocal(const Ray& localRay, RayCollision& collision, bo
     const float margin = boxGrowth + 16.0f * std::numeric_limits<float>::epsilon() *
                                          std::max({std::fabs(o.x), std::fabs(o.y), std::fabs(o.z)});
     const CSC8503::BVHRay ray = CSC8503::BVHRay::Make(origin, direction, margin);
-    return ActiveMeshPath().raycast({&tree, slotTriangle.data(), vertices.data(), indices.data()}, localRay, ray, collision, cullBackFaces);
+    return ActiveMeshPath().raycast({&tree, leaves.data()}, localRay, ray, collision, cullBackFaces);
 }
 
 bool TriangleMesh::RaycastLocalExhaustive(const Ray& localRay, RayCollision& collision, bool cullBackFaces) const {

@@ -27,18 +27,19 @@ namespace NCL::CSC8503 {
         const Maths::Vector3& BoundsMax() const { return boundsMax; }
 
         // Closest triangle hit of a ray in the mesh's LOCAL space (RayPrimitives.h contract; no
-        // inside; normal faces the ray): Exhaustive tests every triangle, RaycastLocal walks the
-        // mesh's BVH on the instruction-set path ActiveRayQueryPath() names (TriangleMeshPaths.h),
-        // with the same distance bit for bit.
+        // inside; normal faces the ray; of hits at the same distance, the triangle with the highest
+        // index): Exhaustive tests every triangle with RayTriangleIntersection, RaycastLocal walks
+        // the mesh's BVH on the instruction-set path ActiveRayQueryPath() names
+        // (TriangleMeshPaths.h), with the same answer bit for bit.
         bool RaycastLocal(const Ray& localRay, RayCollision& collision, bool cullBackFaces) const;
         bool RaycastLocalExhaustive(const Ray& localRay, RayCollision& collision, bool cullBackFaces) const;
 
     private:
         std::vector<Maths::Vector3> vertices;
         std::vector<std::uint32_t> indices;
-        CSC8503::BVH8 tree;                      // over the triangles' boxes
-        std::vector<std::uint32_t> slotTriangle;  // triangle of each tree slot, or NoPrimitive
-        float boxGrowth = 0.0f;                   // how much each box was grown (and each ray's margin)
+        CSC8503::BVH8 tree;                                     // over the triangles' boxes
+        std::vector<TriangleMeshDetail::LeafTriangles> leaves;  // the triangles of each leaf block
+        float boxGrowth = 0.0f;  // how much each box was grown (and each ray's margin)
         Maths::Vector3 boundsMin;
         Maths::Vector3 boundsMax;
     };

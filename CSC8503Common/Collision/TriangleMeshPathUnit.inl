@@ -8,11 +8,13 @@
 //   NCL_LANES_MASK_REGISTERS  with 8 lanes: 1 compares into AVX-512 mask registers, 0 through MOVMSKPS
 //
 // Target region as World/Query/QueryPathUnit.inl's: every header is included before it opens, so
-// only the functions defined inside (the traversal, the lanes) are compiled for the instruction set
-// (tools/check_isa_regions.py checks it); the triangle test is RayPrimitives.cpp's, called.
+// only the functions defined inside (the traversal, the lanes, the triangle test) are compiled for
+// the instruction set (tools/check_isa_regions.py checks it). The unit is compiled with
+// -ffp-contract=off: the triangle test here must round as RayTriangleIntersection does.
 #include "TriangleMeshPaths.h"
 
-#include "RayPrimitives.h"
+#include "RayTestSupport.h"
+#include "Vector3.h"
 
 #include <cstdint>
 
@@ -42,25 +44,68 @@ namespace NCL::CSC8503::NCL_MESH_PATH_NAMESPACE {
 #endif
 #include "BVHTraverse.inl"
 
-    // TriangleMeshDetail::MeshPathFunctions::raycast.
+    using Maths::Vector3;
+    using TriangleMeshDetail::LeafTriangles;
+
+    inline Vector3 Lane(const float (&v)[3][4], uint32_t i) { return {v[0][i], v[1][i], v[2][i]}; }
+
+    // TriangleMeshDetail::MeshPathFunctions::raycast. Each slot is RayTriangleIntersection
+    // (RayPrimitives.cpp) on the block's precomputed quantities, operation for operation, the
+    // nearest hit kept in tmax and the hit recorded once at the end.
     bool Raycast(const TriangleMeshDetail::MeshQueryData& m, const Ray& r, const BVHRay& ray,
                  RayCollision& collision, bool cullBackFaces) {
-        bool hit = false;
+        const Vector3& position = r.GetPosition();
+        const Vector3& dir = r.GetDirection();
         float tmax = collision.rayDistance;
+        uint32_t bestTriangle = BVH8::NoPrimitive;
+        float bestDenom = 0.0f;
+        Vector3 bestNormal;
         auto test = [&](uint32_t slot, float& t) {
-            const uint32_t tri = m.slotTriangle[slot];
-            if (tri != BVH8::NoPrimitive &&
-                CollisionDetection::RayTriangleIntersection(r, m.vertices[m.indices[3 * tri]],
-                                                            m.vertices[m.indices[3 * tri + 1]],
-                                                            m.vertices[m.indices[3 * tri + 2]], collision,
-                                                            cullBackFaces)) {
-                hit = true;
-                t = collision.rayDistance;  // boxes beyond the nearest hit so far are skipped
+            const LeafTriangles& block = m.leaves[slot >> 2];
+            const uint32_t i = slot & 3u;
+            const Vector3 n = Lane(block.n, i);
+            const Vector3 origin = position - Lane(block.a, i);
+            const float denom = Vector3::Dot(dir, n);
+            if (denom == 0.0f || (cullBackFaces && denom > 0.0f)) {
+                return false;
             }
+            const float th = -Vector3::Dot(origin, n) / denom;
+            // RayHitRecord::Wanted, and of hits at the same distance the highest triangle index,
+            // the one the exhaustive loop records last.
+            if (!(th >= 0.0f && th <= t) ||
+                (th == t && bestTriangle != BVH8::NoPrimitive && block.triangle[i] < bestTriangle)) {
+                return false;
+            }
+            const Vector3 ab = Lane(block.ab, i);
+            const Vector3 ac = Lane(block.ac, i);
+            const Vector3 p = origin + dir * th;
+            if (Vector3::Dot(Vector3::Cross(n, ab), p) < 0.0f ||
+                Vector3::Dot(Vector3::Cross(n, Lane(block.bc, i)), p - ab) < 0.0f ||
+                Vector3::Dot(Vector3::Cross(n, -ac), p - ac) < 0.0f) {
+                return false;
+            }
+            t = th;  // boxes beyond the nearest hit so far are skipped
+            bestTriangle = block.triangle[i];
+            bestDenom = denom;
+            bestNormal = n;
             return false;
         };
-        (TraverseBVH8<Lanes, false>)(*m.tree, ray, tmax, test, [](uint32_t, uint32_t) {}, nullptr);
-        return hit;
+        // A leaf block's triangles are loaded as soon as its box passes in the parent.
+        auto pre = [&](uint32_t firstSlot, uint32_t) {
+#if NCL_BVH_SSE2
+            const char* p = reinterpret_cast<const char*>(m.leaves + (firstSlot >> 2));
+            for (uint32_t line = 0; line < sizeof(LeafTriangles); line += 64) {
+                _mm_prefetch(p + line, _MM_HINT_T0);
+            }
+#else
+            (void)firstSlot;
+#endif
+        };
+        (TraverseBVH8<Lanes, false>)(*m.tree, ray, tmax, test, pre, nullptr);
+        if (bestTriangle == BVH8::NoPrimitive) {
+            return false;
+        }
+        return RayHitRecord::Record(collision, tmax, r.PointAt(tmax), bestDenom < 0.0f ? bestNormal : -bestNormal);
     }
 }
 

@@ -183,9 +183,9 @@ namespace RayMeshTestsHelpers {
     TEST(RayMesh, EveryInstructionSetPath_GivesTheExhaustiveLoopsBits) {
         // A 24 x 24 height field of unit quads (two triangles each, shared edges) at integer x, y,
         // and a soup of 500 random triangles over it; rays from above through the grid's vertices
-        // and edge midpoints (where neighbours meet) and random rays. On every path this CPU runs,
-        // RaycastLocal's return, distance and point equal the exhaustive loop's bit for bit, and
-        // every field equals the baseline path's.
+        // and edge midpoints (where neighbours meet, ties among them resolved to the highest
+        // triangle index) and random rays. On every path this CPU runs, RaycastLocal's return and
+        // every field equal the exhaustive loop's bit for bit.
         using NCL::CSC8503::RayQueryPath;
         std::mt19937 rng(5);
         NCL::Maths::FloatDistribution height(0.0f, 2.0f), u(-2.0f, 26.0f), small(-1.0f, 1.0f);
@@ -233,7 +233,6 @@ namespace RayMeshTestsHelpers {
         for (size_t i = 0; i < rays.size(); ++i) {
             const bool cull = i % 3 == 0;
             RayCollision exhaustive = Sentinel(i % 7 == 0 ? 9.0f : kFloatMax);
-            RayCollision baseline = exhaustive;
             const RayCollision seed = exhaustive;
             const bool expected = mesh.RaycastLocalExhaustive(rays[i], exhaustive, cull);
             hits += expected ? 1 : 0;
@@ -246,13 +245,8 @@ namespace RayMeshTestsHelpers {
                 RayCollision c = seed;
                 ASSERT_EQ(mesh.RaycastLocal(rays[i], c, cull), expected) << NCL::CSC8503::RayQueryPathName(p) << " ray " << i;
                 const auto got = Bits(c), want = Bits(exhaustive);
-                ASSERT_TRUE(std::equal(got.begin(), got.begin() + 4, want.begin()))
-                    << NCL::CSC8503::RayQueryPathName(p) << " ray " << i << ": t " << c.rayDistance << " vs "
-                    << exhaustive.rayDistance;
-                if (p == RayQueryPath::Baseline) {
-                    baseline = c;
-                }
-                ASSERT_EQ(got, Bits(baseline)) << NCL::CSC8503::RayQueryPathName(p) << " ray " << i;
+                ASSERT_EQ(got, want) << NCL::CSC8503::RayQueryPathName(p) << " ray " << i << ": t " << c.rayDistance
+                                     << " vs " << exhaustive.rayDistance;
             }
         }
         EXPECT_GT(hits, 3000);
