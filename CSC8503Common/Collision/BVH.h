@@ -3,7 +3,8 @@
 // objects or shapes: the caller builds it over boxes (world objects, triangles of a mesh), stores
 // its primitives in the slot order the build returns, and traverses with a callback that tests one
 // slot. The traversal loop is BVHTraverse.inl, compiled again per instruction set by the world
-// query (World/Query/QueryPathUnit.inl); BVH8::Traverse is its portable copy.
+// query (World/Query/QueryPathUnit.inl) and the mesh query (TriangleMeshPathUnit.inl);
+// BVH8::Traverse is its portable copy.
 #include <cassert>
 #include <cstddef>
 #include <cstdint>

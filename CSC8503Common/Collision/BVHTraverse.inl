@@ -1,6 +1,7 @@
 // BVH8's traversal loop, written once. No include guard: BVH.h includes it into NCL::CSC8503
-// (BVH8::Traverse), and each path of the world query (World/Query/QueryPathUnit.inl) again into
-// its own namespace inside its target region, compiled for that instruction set.
+// (BVH8::Traverse), and each path of the world query (World/Query/QueryPathUnit.inl) and of the
+// mesh query (TriangleMeshPathUnit.inl) again into its own namespace inside its target region,
+// compiled for that instruction set.
 //
 // Lanes is the instruction set's slab test of one ray:
 //   explicit Lanes(const BVHRay&);
