@@ -199,14 +199,7 @@ namespace RayQueryPathTests {
                 rays.push_back(Ray(RandomPoint(rng, 30.0f), RandomUnitVector(rng)));
             }
             for (int variant = 0; variant < 3; ++variant) {
-                RaycastSettings settings;
-                if (variant == 1) {
-                    settings.maxDistance = 50.0f;
-                    settings.hitFromInside = true;
-                } else if (variant == 2) {
-                    settings.layerMask = LayerBit(Layer::Default);
-                    settings.ignore.push_back(w.world.GetObjects()[5].get());
-                }
+                const RaycastSettings settings = SettingsVariant(variant, w.world);
                 for (RayQueryPath p : AllPaths) {
                     if (!SetRayQueryPath(p)) {
                         continue;

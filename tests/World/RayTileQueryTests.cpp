@@ -47,14 +47,7 @@ namespace RayTileQueryTests {
         constexpr int x0 = 230, y0 = 120, width = 203, height = 117;
         int compared = 0, hits = 0;
         for (int variant = 0; variant < 3; ++variant) {
-            RaycastSettings settings;
-            if (variant == 1) {
-                settings.maxDistance = 50.0f;
-                settings.hitFromInside = true;
-            } else if (variant == 2) {
-                settings.layerMask = LayerBit(Layer::Default);
-                settings.ignore.push_back(w.world.GetObjects()[5].get());
-            }
+            const RaycastSettings settings = SettingsVariant(variant, w.world);
             for (RayQueryPath p : AllPaths) {
                 if (!NCL::CSC8503::SetRayQueryPath(p)) {
                     continue;

@@ -113,6 +113,20 @@ namespace WorldRaycastPropertySupport {
         }
     };
 
+    // The settings the batch and tile tests run under, by variant: 0 the defaults; 1 a reach of
+    // 50 with hits from inside; 2 the Default layer only, object 5 of `world` ignored.
+    inline RaycastSettings SettingsVariant(int variant, const GameWorld& world) {
+        RaycastSettings settings;
+        if (variant == 1) {
+            settings.maxDistance = 50.0f;
+            settings.hitFromInside = true;
+        } else if (variant == 2) {
+            settings.layerMask = LayerBit(Layer::Default);
+            settings.ignore.push_back(world.GetObjects()[5].get());
+        }
+        return settings;
+    }
+
     struct Hit {
         GameObject* object;
         RayCollision collision;

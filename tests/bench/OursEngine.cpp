@@ -93,6 +93,18 @@ namespace RaycastBench {
         }
     }
 
+    namespace {
+        RayCounts ToRayCounts(const WorldBVHDetail::QueryCounters& c, std::size_t rays) {
+            RayCounts out;
+            out.rays = rays;
+            out.nodes = c.walk.nodes;
+            out.leaves = c.walk.leaves;
+            out.boxPassed = c.walk.primitives;
+            out.shapeTests = c.shapeTests;
+            return out;
+        }
+    }
+
     struct OursEngine::Impl {
         BenchWorld world;
         std::vector<std::unique_ptr<GameObject>> staged;
@@ -209,13 +221,7 @@ namespace RaycastBench {
             RayCollision hit;
             impl->world.Structure().ClosestCounted(r, impl->settings, hit, c);
         }
-        RayCounts out;
-        out.rays = rays.size();
-        out.nodes = c.walk.nodes;
-        out.leaves = c.walk.leaves;
-        out.boxPassed = c.walk.primitives;
-        out.shapeTests = c.shapeTests;
-        return out;
+        return ToRayCounts(c, rays.size());
     }
 
     RayCounts OursEngine::CountBatch(std::span<const Ray> rays) const {
@@ -237,13 +243,7 @@ namespace RaycastBench {
         for (; i < tiled.size(); ++i) {
             impl->world.Structure().ClosestCounted(tiled[i], impl->settings, out[0], c);
         }
-        RayCounts counts;
-        counts.rays = rays.size();
-        counts.nodes = c.walk.nodes;
-        counts.leaves = c.walk.leaves;
-        counts.boxPassed = c.walk.primitives;
-        counts.shapeTests = c.shapeTests;
-        return counts;
+        return ToRayCounts(c, rays.size());
     }
 
     int OursEngine::Resolve(std::uintptr_t handle) const {
