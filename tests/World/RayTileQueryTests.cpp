@@ -6,6 +6,7 @@
 #include "Camera.h"
 #include "CollisionDetection.h"
 #include "RayQueryPath.h"
+#include "SphereVolume.h"
 
 #include <gtest/gtest.h>
 
@@ -30,7 +31,8 @@ namespace RayTileQueryTests {
 
     // A rectangle of a 640x360 window (8 pixels span about 0.02 rad, so its tiles are coherent)
     // whose right and bottom edges cut tiles and quads (203 = 25 * 8 + 3, 117 = 14 * 8 + 5), over a
-    // world with a main and a delta tree; nearest hits, a limited reach from inside, and filters.
+    // world with a main and a delta tree and an object tested by every ray; nearest hits, a
+    // limited reach from inside, and filters.
     TEST(RayTileQuery, RaycastPixelsGivesRaycastClosestsAnswersBitForBit) {
         const RestorePath restore;
         TileWorld w(7301u, 1500);
@@ -41,6 +43,10 @@ namespace RayTileQueryTests {
             for (int i = 0; i < 40; ++i) {
                 w.world.AddGameObject(Make(RandomRecipe(rng)));
             }
+            // One that cannot be boxed (non-finite bounds): on the list every ray tests.
+            GameObject* far = w.world.AddGameObject(Make(RandomRecipe(rng)));
+            far->SetBoundingVolume(std::make_unique<NCL::CSC8503::SphereVolume>(1.0f));
+            far->GetTransform().SetPosition(Vector3(3e38f, 0.0f, 0.0f));
         }
         const NCL::CSC8503::Camera camera(-10.0f, 20.0f, Vector3(12.0f, 15.0f, 45.0f));
         const NCL::Maths::Vector2 screen(640.0f, 360.0f);
