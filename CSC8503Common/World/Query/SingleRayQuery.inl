@@ -71,7 +71,10 @@ bool Visit(const WorldBVHDetail::QueryData& d, const Ray& r, float& tmax, VisitF
     };
     // Parenthesised: argument-dependent lookup would also find NCL::CSC8503's copy (BVH.h), which
     // is compiled for the baseline; this must be the copy of the enclosing namespace.
-    if ((TraverseBVH8<Lanes, Count>)(*d.deltaTree, br, tmax, onSlot(d.deltaShapes), pre(d.deltaShapes), counters)) {
+    // The delta tree is empty in a world that has not changed since its last full rebuild: one
+    // test instead of a call that would set up a walk.
+    if (!d.deltaTree->IsEmpty() &&
+        (TraverseBVH8<Lanes, Count>)(*d.deltaTree, br, tmax, onSlot(d.deltaShapes), pre(d.deltaShapes), counters)) {
         return true;
     }
     if constexpr (Lanes::QuantisedNodes) {
