@@ -10,8 +10,8 @@
 //   static constexpr bool QuantisedNodes;  // whether it also has TestNode(const BVH8QuantisedNode&, ...)
 // with the contract of BVHDetail::RayLanes::Test (entry distance in tNear, 32-byte aligned), and
 //   static constexpr bool VisitSetBits;
-// how the passed lanes are walked (in lane order either way): true, from set bit to set bit
-// (count trailing zeros); false, stepping through the lanes.
+// how the passed lanes past a node's first two are walked (in lane order either way): true, from
+// set bit to set bit (count trailing zeros); false, stepping through the lanes.
 
 // Starts loading a child (a node of `nodes`, or a leaf block of bvh) into the cache.
 template <class NodeT>
@@ -67,35 +67,50 @@ bool TraverseNodes(const BVH8& bvh, const NodeT* const nodes, const BVHRay& ray,
             }
             uint32_t mask = lanes.TestNode(node, tmax, tn);
             if (mask != 0) {
-                // Near child first: gather the passed lanes, sort by entry, push the farther ones
-                // farthest first and descend into the nearest.
-                Entry hit[Width];
-                int count = 0;
-                auto lane = [&](uint32_t i) {
+                // Near child first, as Embree's BVHNNodeTraverser1Hit: one passed lane is descended
+                // into without touching the stack; of two, the farther is pushed; more are pushed
+                // and sorted, farthest first, and the nearest popped.
+                auto take = [&](uint32_t i) {
                     const int32_t child = node.child[i];
                     (BVH8PrefetchChild)(bvh, nodes, child);  // parenthesised: no ADL, this namespace's copy
                     if (child < 0) {
                         const uint32_t code = ~static_cast<uint32_t>(child);
                         pre((code >> 3) * 4, code & 7u);
                     }
-                    (InsertDescending)(hit, count, Entry{child, tn[i]});
+                    return Entry{child, tn[i]};
                 };
+                const Entry first = take(static_cast<uint32_t>(__builtin_ctz(mask)));
+                mask &= mask - 1;
+                if (mask == 0) {
+                    ref = first.ref;
+                    continue;
+                }
+                const Entry second = take(static_cast<uint32_t>(__builtin_ctz(mask)));
+                mask &= mask - 1;
+                if (mask == 0) {
+                    const bool secondNearer = second.t < first.t;
+                    stack[sp++] = secondNearer ? first : second;
+                    ref = secondNearer ? second.ref : first.ref;
+                    continue;
+                }
+                Entry* const list = stack + sp;
+                int count = 0;
+                (InsertDescending)(list, count, first);
+                (InsertDescending)(list, count, second);
                 if constexpr (Lanes::VisitSetBits) {
-                    for (uint32_t bits = mask; bits != 0; bits &= bits - 1) {
-                        lane(static_cast<uint32_t>(__builtin_ctz(bits)));
+                    for (; mask != 0; mask &= mask - 1) {
+                        (InsertDescending)(list, count, take(static_cast<uint32_t>(__builtin_ctz(mask))));
                     }
                 } else {
                     for (uint32_t i = 0; i < Width; ++i) {
                         if (mask & (1u << i)) {
-                            lane(i);
+                            (InsertDescending)(list, count, take(i));
                         }
                     }
                 }
                 assert(sp + count - 1 <= BVH8::StackSize && "deeper than the build allows (MaxDepth)");
-                for (int i = 0; i < count - 1; ++i) {
-                    stack[sp++] = hit[i];
-                }
-                ref = hit[count - 1].ref;
+                sp += count - 1;
+                ref = list[count - 1].ref;
                 continue;
             }
         } else {
