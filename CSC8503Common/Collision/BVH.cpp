@@ -30,29 +30,6 @@ float BVHBox::HalfArea() const {
     return dx * dy + dy * dz + dz * dx;
 }
 
-BVHRay BVHRay::Make(const float origin[3], const float direction[3], float margin) {
-    // Without branches: the direction signs of incoherent rays are random, and three mispredicted
-    // sign tests cost more than the rest of the preparation. Every quantity is computed and then
-    // selected, so the division by a zero component is taken and discarded.
-    BVHRay r;
-    for (int a = 0; a < 3; ++a) {
-        const float d = direction[a];
-        const int negative = std::signbit(d) ? 1 : 0;
-        const float quotient = 1.0f / d;
-        const float inv = std::fabs(d) > TinyDirection ? quotient : std::copysign(HugeInverse, d);
-        // The origin moved by the margin with d's sign for the near planes, against it for the far
-        // ones: every box, in effect, grown by the margin.
-        const float toNear = std::copysign(margin, d);
-        r.orgNear[a] = origin[a] + toNear;
-        r.orgFar[a] = origin[a] - toNear;
-        r.invNear[a] = inv;
-        r.invFar[a] = inv * FarScale;
-        r.nearRow[a] = a + 3 * negative;
-        r.farRow[a] = a + 3 - 3 * negative;
-    }
-    return r;
-}
-
 // ---- Build (BVHBuild.cpp) ----------------------------------------------------------------------
 
 void BVH8::Clear() {

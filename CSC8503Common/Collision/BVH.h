@@ -6,6 +6,7 @@
 // query (World/Query/QueryPathUnit.inl) and the mesh query (TriangleMeshPathUnit.inl);
 // BVH8::Traverse is its portable copy.
 #include <cassert>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -61,6 +62,30 @@ namespace NCL::CSC8503 {
         static constexpr float FarScale =
             1.0f + 2.0f * (3.0f * RoundingEps / (1.0f - 3.0f * RoundingEps)) + 4.0f * RoundingEps;
     };
+
+    // Inline, so that each query path compiles it with the walk it feeds.
+    inline BVHRay BVHRay::Make(const float origin[3], const float direction[3], float margin) {
+        // Without branches: the direction signs of incoherent rays are random, and three
+        // mispredicted sign tests cost more than the rest of the preparation. Every quantity is
+        // computed and then selected, so the division by a zero component is taken and discarded.
+        BVHRay r;
+        for (int a = 0; a < 3; ++a) {
+            const float d = direction[a];
+            const int negative = std::signbit(d) ? 1 : 0;
+            const float quotient = 1.0f / d;
+            const float inv = std::fabs(d) > TinyDirection ? quotient : std::copysign(HugeInverse, d);
+            // The origin moved by the margin with d's sign for the near planes, against it for the
+            // far ones: every box, in effect, grown by the margin.
+            const float toNear = std::copysign(margin, d);
+            r.orgNear[a] = origin[a] + toNear;
+            r.orgFar[a] = origin[a] - toNear;
+            r.invNear[a] = inv;
+            r.invFar[a] = inv * FarScale;
+            r.nearRow[a] = a + 3 * negative;
+            r.farRow[a] = a + 3 - 3 * negative;
+        }
+        return r;
+    }
 
     // For a large array about to be written in full for the first time (its memory possibly
     // fresh from the kernel): on Linux, asks for transparent huge pages over it and maps all of

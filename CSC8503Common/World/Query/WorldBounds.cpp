@@ -42,12 +42,3 @@ BoundsKind NCL::CSC8503::ObjectWorldBox(const GameObject& o, BVHBox& box) {
     }
     return BoundsKind::Finite;
 }
-
-BVHRay NCL::CSC8503::PrepareWorldRay(const Ray& r) {
-    const Vector3& p = r.GetPosition();
-    const Vector3& d = r.GetDirection();
-    const float origin[3] = {p.x, p.y, p.z};
-    const float dir[3] = {d.x, d.y, d.z};
-    const float margin = BoxGrowth * std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}) + AbsoluteFloor;
-    return BVHRay::Make(origin, dir, margin);
-}

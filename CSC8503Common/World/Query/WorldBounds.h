@@ -6,6 +6,8 @@
 #include "BVH.h"
 #include "Ray.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace NCL::CSC8503 {
@@ -31,5 +33,13 @@ namespace NCL::CSC8503 {
 
     // The ray prepared for traversal: BVHRay::Make with the margin WorldBoundsGrowth *
     // max(|origin.x|, |origin.y|, |origin.z|) + WorldBoundsFloor.
-    BVHRay PrepareWorldRay(const Ray& r);
+    // Inline, so that each query path compiles it with the walk it feeds.
+    inline BVHRay PrepareWorldRay(const Ray& r) {
+        const Maths::Vector3& p = r.GetPosition();
+        const Maths::Vector3& d = r.GetDirection();
+        const float origin[3] = {p.x, p.y, p.z};
+        const float dir[3] = {d.x, d.y, d.z};
+        const float margin = WorldBoundsGrowth * std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}) + WorldBoundsFloor;
+        return BVHRay::Make(origin, dir, margin);
+    }
 }
