@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <random>
 #include <set>
 #include <vector>
@@ -299,4 +300,49 @@ TEST(BVH8, IdenticalBoxes_DepthWithinStackBound) {
     tree.Traverse(MakeRay(1, 2, -10, 0, 0, 1), tmax, [&](uint32_t, float&) { return ++visits, false; });
     EXPECT_EQ(visits, 10000);
 }
+}
+
+// BVHRay::Make against its contract written out plainly, one branch per case: per axis the near
+// plane is max for a negative (or -0) component, the origin moves by the margin away from the
+// near plane for the near distances and towards it for the far ones, a component at most
+// TinyDirection in magnitude inverts to +-HugeInverse with its sign, and the far inverse is the
+// inverse times FarScale. Bit for bit, on random directions with zero, -0, tiny and huge parts.
+TEST(BVHRay, Make_BitForBitItsContractWrittenOut) {
+    std::mt19937 rng(4401u);
+    auto unit = [&rng]() { return BVHTests::Uniform(rng, -1.0f, 1.0f); };
+    const float specials[] = {0.0f, -0.0f, 1e-31f, -1e-31f, 1e-30f, -1e-30f, 2e-30f, 1e30f, -3e-5f};
+    auto bits = [](float f) {
+        uint32_t u;
+        std::memcpy(&u, &f, sizeof u);
+        return u;
+    };
+    for (int i = 0; i < 20000; ++i) {
+        float origin[3], direction[3];
+        for (int a = 0; a < 3; ++a) {
+            origin[a] = unit() * 1000.0f;
+            direction[a] = (i % 4 == 0 && a == i % 3) ? specials[(i / 4) % 9] : unit();
+        }
+        const float margin = std::fabs(unit()) * 1e-3f;
+        const NCL::CSC8503::BVHRay r = NCL::CSC8503::BVHRay::Make(origin, direction, margin);
+        for (int a = 0; a < 3; ++a) {
+            const float d = direction[a];
+            const bool negative = std::signbit(d);
+            float inv;
+            if (std::fabs(d) > NCL::CSC8503::BVHRay::TinyDirection) {
+                inv = 1.0f / d;
+            } else if (negative) {
+                inv = -NCL::CSC8503::BVHRay::HugeInverse;
+            } else {
+                inv = NCL::CSC8503::BVHRay::HugeInverse;
+            }
+            const float orgNear = negative ? origin[a] - margin : origin[a] + margin;
+            const float orgFar = negative ? origin[a] + margin : origin[a] - margin;
+            ASSERT_EQ(bits(r.invNear[a]), bits(inv)) << "ray " << i << " axis " << a << " d " << d;
+            ASSERT_EQ(bits(r.invFar[a]), bits(inv * NCL::CSC8503::BVHRay::FarScale)) << "ray " << i << " axis " << a;
+            ASSERT_EQ(bits(r.orgNear[a]), bits(orgNear)) << "ray " << i << " axis " << a;
+            ASSERT_EQ(bits(r.orgFar[a]), bits(orgFar)) << "ray " << i << " axis " << a;
+            ASSERT_EQ(r.nearRow[a], negative ? a + 3 : a) << "ray " << i << " axis " << a;
+            ASSERT_EQ(r.farRow[a], negative ? a : a + 3) << "ray " << i << " axis " << a;
+        }
+    }
 }
