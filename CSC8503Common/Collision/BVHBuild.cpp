@@ -203,6 +203,7 @@ void BVH8::Build(std::span<const BVHBox> boxes, std::vector<uint32_t>& order, co
     if (boxes.empty()) {
         return;
     }
+    assert(boxes.size() < PrimRef::MaxPrims);
     const uint32_t n = static_cast<uint32_t>(boxes.size());
     unsigned threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     threads = boxes.size() < MinParallelPrims ? 1u : std::min(threads, 64u);
@@ -227,13 +228,11 @@ void BVH8::Build(std::span<const BVHBox> boxes, std::vector<uint32_t>& order, co
             PrimRef& p = prims[i];
             const bool empty = box.IsEmpty();
             for (int a = 0; a < 3; ++a) {
-                // Empty boxes sit at the origin for binning; their bounds never grow a parent.
-                p.c[a] = empty ? 0.0f : 0.5f * box.min[a] + 0.5f * box.max[a];
-                p.lo[a] = box.min[a];
-                p.hi[a] = box.max[a];
+                p.lo[a] = empty ? Inf : box.min[a];
+                p.hi[a] = empty ? -Inf : box.max[a];
             }
-            p.id = i;
-            p.lo[3] = p.hi[3] = 0.0f;
+            p.SetId(i);
+            p.hi[3] = 0.0f;
             b.box.Grow(p);
             b.centroids.GrowCentroid(p);
         }
@@ -314,7 +313,7 @@ void BVH8::Build(std::span<const BVHBox> boxes, std::vector<uint32_t>& order, co
                     leaf.bounds[a][i] = used ? p.lo[a] : Inf;
                     leaf.bounds[a + 3][i] = used ? p.hi[a] : -Inf;
                 }
-                order[l * 4 + i] = used ? p.id : NoPrimitive;
+                order[l * 4 + i] = used ? p.Id() : NoPrimitive;
             }
         }
     });

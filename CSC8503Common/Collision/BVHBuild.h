@@ -18,17 +18,36 @@ namespace NCL::CSC8503::BVHBuildDetail {
 
     inline uint32_t Blocks(uint32_t n) { return (n + BVH8::LeafSize - 1) / BVH8::LeafSize; }
 
-    // A primitive during the build: its centroid, input index and box (lane 3 unused), moved as
-    // the ranges are partitioned so that every pass reads memory in order. 16-byte rows, so that
-    // the binning works on four lanes at a time.
+    // A primitive during the build: its box, with the input index in the lane after min (so that
+    // a row loads as four lanes, lane 3 never read), moved as the ranges are partitioned so that
+    // every pass reads memory in order. 32 bytes, two per cache line. An empty input box is
+    // stored as (+inf, -inf), which never grows a union; its centroid (below) is then NaN.
     struct alignas(16) PrimRef {
-        float c[3];
-        uint32_t id;
-        float lo[4];
-        float hi[4];
+        float lo[3];
+        uint32_t idBits;  // Id(): stored with bit 30 flipped, so that the lane is a normal float
+        float hi[4];      // hi[3] = 0
+
+        // Arithmetic on a subnormal lane (what a small index is, read as a float) takes a slow
+        // microcode path on x86; bit 30 set makes the exponent at least 128 and, for indices below
+        // MaxPrims, below 255 (neither infinity nor NaN).
+        static constexpr uint32_t IdFlip = 1u << 30;
+        static constexpr uint32_t MaxPrims = 1u << 29;
+        void SetId(uint32_t i) { idBits = i ^ IdFlip; }
+        uint32_t Id() const { return idBits ^ IdFlip; }
     };
+    static_assert(sizeof(PrimRef) == 32, "two records per cache line");
 
     using BVHDetail::F4;
+
+    // Twice the centroid, lo + hi: the binning's coordinate (a scale of the centroid, so the same
+    // splits). Lane 3 is not a coordinate.
+    inline F4 Centroid2(const PrimRef& p) {
+#if NCL_BVH_SSE2
+        return {_mm_add_ps(_mm_load_ps(p.lo), _mm_load_ps(p.hi))};
+#else
+        return {{p.lo[0] + p.hi[0], p.lo[1] + p.hi[1], p.lo[2] + p.hi[2], 0.0f}};
+#endif
+    }
 
     struct Box4 {
         F4 lo = BVHDetail::Splat(Inf);
@@ -37,12 +56,13 @@ namespace NCL::CSC8503::BVHBuildDetail {
             lo = BVHDetail::Min(lo, BVHDetail::Load(p.lo));
             hi = BVHDetail::Max(hi, BVHDetail::Load(p.hi));
         }
-        // Lane 3 holds the id's bits and is never read.
-        void GrowCentroid(const PrimRef& p) {
-            const F4 c = BVHDetail::Load(p.c);
-            lo = BVHDetail::Min(lo, c);
-            hi = BVHDetail::Max(hi, c);
+        // The centroid first: Min and Max give their second operand for a NaN, so an empty
+        // primitive's centroid is left out.
+        void GrowCentroid(F4 c) {
+            lo = BVHDetail::Min(c, lo);
+            hi = BVHDetail::Max(c, hi);
         }
+        void GrowCentroid(const PrimRef& p) { GrowCentroid(Centroid2(p)); }
         void Grow(const Box4& b) {
             lo = BVHDetail::Min(lo, b.lo);
             hi = BVHDetail::Max(hi, b.hi);
@@ -55,7 +75,7 @@ namespace NCL::CSC8503::BVHBuildDetail {
         }
     };
 
-    // A range's bounds: its boxes' union, and the bounds of its centroids (the binning's extent),
+    // A range's bounds: its boxes' union, and the bounds of its (doubled) centroids, the binning's extent,
     // computed where the range is made so that no split scans its range for them again.
     struct Bounds {
         Box4 box;

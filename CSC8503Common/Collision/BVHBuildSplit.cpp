@@ -18,24 +18,32 @@ namespace {
         return b;
     }
 
-    // The bins of one SAH split: per axis, (centroid - cmin) * scale truncated and clamped to
-    // [0, Bins). One function for binning and partitioning, so both put a primitive in the same bin.
+    // The bins of one SAH split: per axis, (centroid2 - cmin) * scale truncated and clamped to
+    // [0, Bins), a NaN centroid (an empty box) in bin 0. One function for binning and
+    // partitioning, so both put a primitive in the same bin.
     struct Binner {
         alignas(16) float cmin[4];
         alignas(16) float scale[4];
-        void Bin(const PrimRef& p, int out[4]) const {
 #if NCL_BVH_SSE2
-            __m128 x = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(p.c), _mm_load_ps(cmin)), _mm_load_ps(scale));
+        __m128i Bin(const PrimRef& p) const {
+            __m128 x = _mm_mul_ps(_mm_sub_ps(Centroid2(p).v, _mm_load_ps(cmin)), _mm_load_ps(scale));
+            // MAXPS gives its second operand, 0, for a NaN.
             x = _mm_min_ps(_mm_max_ps(x, _mm_setzero_ps()), _mm_set1_ps(static_cast<float>(Bins - 1)));
-            _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_cvttps_epi32(x));
+            return _mm_cvttps_epi32(x);
+        }
+        void Bin(const PrimRef& p, int out[4]) const {
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(out), Bin(p));
+        }
 #else
+        void Bin(const PrimRef& p, int out[4]) const {
+            const F4 c = Centroid2(p);
             for (int a = 0; a < 3; ++a) {
-                const int b = static_cast<int>((p.c[a] - cmin[a]) * scale[a]);
-                out[a] = b < 0 ? 0 : (b >= Bins ? Bins - 1 : b);
+                const float x = (c.v[a] - cmin[a]) * scale[a];
+                out[a] = !(x > 0.0f) ? 0 : (x >= static_cast<float>(Bins - 1) ? Bins - 1 : static_cast<int>(x));
             }
             out[3] = 0;
-#endif
         }
+#endif
     };
 
     // Ranges of at least this many primitives are binned on several threads (at the top of a
@@ -86,6 +94,30 @@ namespace {
 #endif
     }
 
+    // Sorts up to 4 * LeafSize primitives by their centroid on `axis` (insertion sort on the keys,
+    // equal keys in their order, NaN first), faster than a selection on so few.
+    void SortSmall(PrimRef* idx, uint32_t count, int axis) {
+        constexpr uint32_t Max = 4 * BVH8::LeafSize;
+        float key[Max];
+        uint8_t ord[Max];
+        for (uint32_t i = 0; i < count; ++i) {
+            const float c = idx[i].lo[axis] + idx[i].hi[axis];
+            const float k = c == c ? c : -Inf;
+            uint32_t j = i;
+            for (; j > 0 && key[j - 1] > k; --j) {
+                key[j] = key[j - 1];
+                ord[j] = ord[j - 1];
+            }
+            key[j] = k;
+            ord[j] = static_cast<uint8_t>(i);
+        }
+        PrimRef tmp[Max];
+        for (uint32_t i = 0; i < count; ++i) {
+            tmp[i] = idx[ord[i]];
+        }
+        std::copy_n(tmp, count, idx);
+    }
+
     // Splits prims[0..count) into two non-empty parts; returns the size of the first and the
     // parts' bounds. Binned SAH on centroids (Wald 2007): the plane between bins minimising
     // A_L N_L + A_R N_R, N counted in leaf blocks.
@@ -104,10 +136,16 @@ namespace {
             // Small ranges split at a multiple of the leaf size, so that they fill the fewest leaves.
             const uint32_t leavesNeeded = (count + BVH8::LeafSize - 1) / BVH8::LeafSize;
             const uint32_t mid = count <= 4 * BVH8::LeafSize ? BVH8::LeafSize * (leavesNeeded / 2) : count / 2;
-            if (cmax[longest] > cmin[longest]) {
-                std::nth_element(idx, idx + mid, idx + count, [&](const PrimRef& x, const PrimRef& y) {
-                    return x.c[longest] < y.c[longest];
-                });
+            if (count <= 4 * BVH8::LeafSize) {
+                SortSmall(idx, count, longest);
+            } else if (cmax[longest] > cmin[longest]) {
+                // NaN centroids (empty boxes) order first, so that the order is strict and weak.
+                auto key = [longest](const PrimRef& p) {
+                    const float c = p.lo[longest] + p.hi[longest];
+                    return c == c ? c : -Inf;
+                };
+                std::nth_element(idx, idx + mid, idx + count,
+                                 [&](const PrimRef& x, const PrimRef& y) { return key(x) < key(y); });
             }
             leftB = BoundsOf(idx, mid);
             rightB = BoundsOf(idx + mid, count - mid);
@@ -187,30 +225,48 @@ namespace {
         if (bestAxis < 0) {
             return medianSplit();
         }
-        // Partition, growing each side's centroid bounds as its primitives are placed.
-        auto isLeft = [&](const PrimRef& p) {
-            alignas(16) int b[4];
-            binner.Bin(p, b);
-            return b[bestAxis] < bestSplit;
-        };
+        // Partition without branches on the side (Lomuto: every record is swapped with the first
+        // right one and the boundary moves past it when it goes left), which a random split would
+        // mispredict half the time; each side's centroid bounds grow by masked centroids.
         Box4 lc, rc;
         PrimRef* lo = idx;
-        PrimRef* hi = idx + count;
-        for (;;) {
-            while (lo < hi && isLeft(*lo)) {
-                lc.GrowCentroid(*lo++);
-            }
-            while (lo < hi && !isLeft(hi[-1])) {
-                rc.GrowCentroid(*--hi);
-            }
-            if (lo == hi) {
-                break;
-            }
-            --hi;
-            std::swap(*lo, *hi);
-            rc.GrowCentroid(*hi);
-            lc.GrowCentroid(*lo++);
+        const int axisBit = 1 << bestAxis;
+#if NCL_BVH_SSE2
+        const __m128i split = _mm_set1_epi32(bestSplit);
+        const __m128 inf = _mm_set1_ps(Inf);
+        for (PrimRef* p = idx; p < idx + count; ++p) {
+            const PrimRef r = *p;
+            const __m128i left = _mm_cmplt_epi32(binner.Bin(r), split);
+            const int goesLeft = (_mm_movemask_ps(_mm_castsi128_ps(left)) & axisBit) != 0;
+            const __m128 m = _mm_castsi128_ps(_mm_set1_epi32(-goesLeft));
+            const __m128 c = Centroid2(r).v;
+            // The other side's bounds grow by +inf / -inf, that is not at all; a NaN lane is
+            // dropped by GrowCentroid's operand order.
+            const F4 cl{_mm_or_ps(_mm_and_ps(m, c), _mm_andnot_ps(m, inf))};
+            const F4 ch{_mm_or_ps(_mm_and_ps(m, c), _mm_andnot_ps(m, _mm_sub_ps(_mm_setzero_ps(), inf)))};
+            const F4 rl{_mm_or_ps(_mm_andnot_ps(m, c), _mm_and_ps(m, inf))};
+            const F4 rh{_mm_or_ps(_mm_andnot_ps(m, c), _mm_and_ps(m, _mm_sub_ps(_mm_setzero_ps(), inf)))};
+            lc.lo = BVHDetail::Min(cl, lc.lo);
+            lc.hi = BVHDetail::Max(ch, lc.hi);
+            rc.lo = BVHDetail::Min(rl, rc.lo);
+            rc.hi = BVHDetail::Max(rh, rc.hi);
+            *p = *lo;
+            *lo = r;
+            lo += goesLeft;
         }
+#else
+        for (PrimRef* p = idx; p < idx + count; ++p) {
+            const PrimRef r = *p;
+            alignas(16) int b[4];
+            binner.Bin(r, b);
+            const bool goesLeft = b[bestAxis] < bestSplit;
+            (goesLeft ? lc : rc).GrowCentroid(r);
+            *p = *lo;
+            *lo = r;
+            lo += goesLeft ? 1 : 0;
+        }
+        (void)axisBit;
+#endif
         const uint32_t left = static_cast<uint32_t>(lo - idx);
         if (left == 0 || left == count) {
             return medianSplit();
