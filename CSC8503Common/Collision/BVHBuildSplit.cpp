@@ -24,11 +24,12 @@ namespace {
     struct Binner {
         alignas(16) float cmin[4];
         alignas(16) float scale[4];
+        int bins = Bins;  // bins per axis, at most Bins
 #if NCL_BVH_SSE2
         __m128i Bin(const PrimRef& p) const {
             __m128 x = _mm_mul_ps(_mm_sub_ps(Centroid2(p).v, _mm_load_ps(cmin)), _mm_load_ps(scale));
             // MAXPS gives its second operand, 0, for a NaN.
-            x = _mm_min_ps(_mm_max_ps(x, _mm_setzero_ps()), _mm_set1_ps(static_cast<float>(Bins - 1)));
+            x = _mm_min_ps(_mm_max_ps(x, _mm_setzero_ps()), _mm_set1_ps(static_cast<float>(bins - 1)));
             return _mm_cvttps_epi32(x);
         }
         void Bin(const PrimRef& p, int out[4]) const {
@@ -39,7 +40,7 @@ namespace {
             const F4 c = Centroid2(p);
             for (int a = 0; a < 3; ++a) {
                 const float x = (c.v[a] - cmin[a]) * scale[a];
-                out[a] = !(x > 0.0f) ? 0 : (x >= static_cast<float>(Bins - 1) ? Bins - 1 : static_cast<int>(x));
+                out[a] = !(x > 0.0f) ? 0 : (x >= static_cast<float>(bins - 1) ? bins - 1 : static_cast<int>(x));
             }
             out[3] = 0;
         }
@@ -49,6 +50,10 @@ namespace {
     // Ranges of at least this many primitives are binned on several threads (at the top of a
     // parallel build): below it a thread's start costs about what it saves.
     constexpr uint32_t MinParallelBinPrims = 32768;
+
+    // Ranges of at most SmallRange primitives are binned on SmallBins bins per axis.
+    constexpr uint32_t SmallRange = 64;
+    constexpr int SmallBins = 8;
 
     // The 3 x Bins bins of one split: per axis and bin, the primitives' count and boxes' union.
     struct BinSet {
@@ -94,26 +99,23 @@ namespace {
 #endif
     }
 
-    // Sorts up to 4 * LeafSize primitives by their centroid on `axis` (insertion sort on the keys,
-    // equal keys in their order, NaN first), faster than a selection on so few.
+    // Sorts up to 4 * LeafSize primitives by their centroid on `axis`, equal keys in their order,
+    // NaN first: each record goes to its rank, counted without branches (faster than a sort or a
+    // selection that branches on so few).
     void SortSmall(PrimRef* idx, uint32_t count, int axis) {
         constexpr uint32_t Max = 4 * BVH8::LeafSize;
         float key[Max];
-        uint8_t ord[Max];
         for (uint32_t i = 0; i < count; ++i) {
             const float c = idx[i].lo[axis] + idx[i].hi[axis];
-            const float k = c == c ? c : -Inf;
-            uint32_t j = i;
-            for (; j > 0 && key[j - 1] > k; --j) {
-                key[j] = key[j - 1];
-                ord[j] = ord[j - 1];
-            }
-            key[j] = k;
-            ord[j] = static_cast<uint8_t>(i);
+            key[i] = c == c ? c : -Inf;
         }
         PrimRef tmp[Max];
         for (uint32_t i = 0; i < count; ++i) {
-            tmp[i] = idx[ord[i]];
+            uint32_t rank = 0;
+            for (uint32_t j = 0; j < count; ++j) {
+                rank += (key[j] < key[i]) | ((key[j] == key[i]) & (j < i));
+            }
+            tmp[rank] = idx[i];
         }
         std::copy_n(tmp, count, idx);
     }
@@ -156,10 +158,12 @@ namespace {
         }
 
         Binner binner;
+        binner.bins = count <= SmallRange ? SmallBins : Bins;
+        const int nb = binner.bins;
         for (int a = 0; a < 3; ++a) {
             const float extent = cmax[a] - cmin[a];
             binner.cmin[a] = cmin[a];
-            binner.scale[a] = extent > 0.0f ? static_cast<float>(Bins) * (1.0f - 1e-6f) / extent : 0.0f;
+            binner.scale[a] = extent > 0.0f ? static_cast<float>(binner.bins) * (1.0f - 1e-6f) / extent : 0.0f;
         }
         binner.cmin[3] = binner.scale[3] = 0.0f;
         BinSet set;
@@ -197,7 +201,7 @@ namespace {
             uint32_t rightCount[Bins];
             Box4 acc;
             uint32_t n = 0;
-            for (int b = Bins - 1; b > 0; --b) {
+            for (int b = nb - 1; b > 0; --b) {
                 acc.Grow(binBox[a][b]);
                 n += binCount[a][b];
                 rightArea[b] = HalfArea(acc);
@@ -205,7 +209,7 @@ namespace {
             }
             acc = Box4{};
             n = 0;
-            for (int b = 0; b < Bins - 1; ++b) {
+            for (int b = 0; b < nb - 1; ++b) {
                 acc.Grow(binBox[a][b]);
                 n += binCount[a][b];
                 if (n == 0 || rightCount[b + 1] == 0) {
@@ -274,7 +278,7 @@ namespace {
         // The bins hold the exact boxes of their primitives, so the parts' bounds are their unions.
         leftB = Bounds{};
         rightB = Bounds{};
-        for (int b = 0; b < Bins; ++b) {
+        for (int b = 0; b < nb; ++b) {
             (b < bestSplit ? leftB.box : rightB.box).Grow(binBox[bestAxis][b]);
         }
         leftB.centroids = lc;
