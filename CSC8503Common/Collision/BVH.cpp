@@ -186,11 +186,18 @@ namespace {
             }
             return true;
         }
+        // The smallest e with 255 * 2^e >= extent (frexp: extent / 255 = m 2^k, m in [0.5, 1)),
+        // then larger ones until every lane's planes hold its box in float.
         const double extent = static_cast<double>(hi) - static_cast<double>(lo);
-        int e = extent > 0.0 ? static_cast<int>(std::ceil(std::log2(extent / 255.0))) : -100;
-        e = std::max(e, -100);
+        int e = -100;
+        if (extent > 0.0) {
+            int k = 0;
+            const double m = std::frexp(extent / 255.0, &k);
+            e = std::max(m == 0.5 ? k - 1 : k, -100);
+        }
         for (; e <= 100; ++e) {
             const float scale = std::ldexp(1.0f, e);
+            const double inv = std::ldexp(1.0, -e);  // exact: x * inv == x / scale
             bool ok = true;
             for (unsigned i = 0; i < BVH8::NodeWidth && ok; ++i) {
                 if (!(lanes & (1u << i))) {
@@ -199,13 +206,16 @@ namespace {
                     continue;
                 }
                 const float mn = n.bounds[a][i], mx = n.bounds[a + 3][i];
-                double ql = std::floor((static_cast<double>(mn) - lo) / scale);
-                unsigned qlo = static_cast<unsigned>(std::clamp(ql, 0.0, 255.0));
+                // floor and ceil of the offsets in grid steps, clamped to [0, 255] (the offsets
+                // are >= 0: lo is the lanes' smallest min), by truncation after the clamp.
+                const double ql = std::min((static_cast<double>(mn) - lo) * inv, 255.0);
+                unsigned qlo = ql > 0.0 ? static_cast<unsigned>(ql) : 0u;
                 while (qlo > 0 && DecodePlane(lo, qlo, scale) > mn) {
                     --qlo;
                 }
-                double qh = std::ceil((static_cast<double>(mx) - lo) / scale);
-                unsigned qhi = static_cast<unsigned>(std::clamp(qh, 0.0, 255.0));
+                const double qh = std::min((static_cast<double>(mx) - lo) * inv, 255.0);
+                unsigned qhi = qh > 0.0 ? static_cast<unsigned>(qh) : 0u;
+                qhi += static_cast<double>(qhi) < qh ? 1u : 0u;
                 while (qhi < 255 && DecodePlane(lo, qhi, scale) < mx) {
                     ++qhi;
                 }

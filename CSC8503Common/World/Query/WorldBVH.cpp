@@ -4,6 +4,8 @@
 #include "WorldBounds.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <cstring>
 #include <thread>
 
 using namespace NCL::CSC8503;
@@ -13,9 +15,41 @@ namespace {
     // delta slot.
     constexpr uint32_t NoDeltaSlot = (1u << 28) - 1;
 
-    // Threads for a build of n objects: the machine's, as the batch query's default.
+    // Threads for a build of n objects: the machine's, as the batch query's default, at most 8;
+    // NCL_BVH_BUILD_THREADS=k (1 to 64) sets the count instead, for measuring one-thread builds.
+    // The tree is the same whatever the count (BVH.h).
     unsigned BuildThreads(size_t n) {
-        return n < 8192 ? 1u : std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
+        static const unsigned asked = []() {
+            const char* s = std::getenv("NCL_BVH_BUILD_THREADS");
+            const long k = s && *s ? std::strtol(s, nullptr, 10) : 0;
+            return k >= 1 && k <= 64 ? static_cast<unsigned>(k) : 0u;
+        }();
+        if (n < 8192) {
+            return 1u;
+        }
+        return asked > 0 ? asked : std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
+    }
+
+    // Writes a slot record, one whole cache line, past the caches where SSE2 allows (MOVNTDQ): the
+    // build writes the slots in input order, scattered over the array, and a plain store would
+    // first read each line in. FinishLineStores() orders them before anything the thread does next.
+    void StoreLine(WorldBVHDetail::SlotShape& to, const WorldBVHDetail::SlotShape& from) {
+#if NCL_BVH_SSE2
+        static_assert(sizeof(WorldBVHDetail::SlotShape) == 64 && alignof(WorldBVHDetail::SlotShape) == 64);
+        __m128i v[4];
+        std::memcpy(v, &from, sizeof(v));
+        __m128i* d = reinterpret_cast<__m128i*>(&to);
+        for (int k = 0; k < 4; ++k) {
+            _mm_stream_si128(d + k, v[k]);
+        }
+#else
+        to = from;
+#endif
+    }
+    void FinishLineStores() {
+#if NCL_BVH_SSE2
+        _mm_sfence();
+#endif
     }
 
     // Runs fn(part) for part in [0, parts), part 0 on the calling thread.
@@ -268,9 +302,10 @@ void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects)
         const size_t end = scratchObjects.size() * (part + 1) / threads;
         for (size_t i = begin; i < end; ++i) {
             GameObject& o = *scratchObjects[i];
-            mainShapes[scratchSlotOf[i]] = MakeSlot(o);
+            StoreLine(mainShapes[scratchSlotOf[i]], MakeSlot(o));
             Place(o, Main, scratchSlotOf[i]);
         }
+        FinishLineStores();
     });
     mainLive = scratchObjects.size();
     // The scratch arrays are only needed again at the next rebuild.
