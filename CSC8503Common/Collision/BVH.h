@@ -148,9 +148,11 @@ namespace NCL::CSC8503 {
         using BuildOptions = BVHBuildOptions;
 
         // Builds over boxes[0..n) by top-down binned SAH (Wald, "On fast Construction of SAH-based
-        // Bounding Volume Hierarchies", 2007; 16 bins per axis over the centroids), each node made
-        // NodeWidth wide by splitting its largest child, medians for degenerate or deep ranges.
-        // Empty boxes are allowed (they are never hit) but cost a slot; boxes must be finite otherwise. `order` receives, for each primitive slot s in
+        // Bounding Volume Hierarchies", 2007; 16 bins per axis over the centroids, 8 for ranges of
+        // at most 64 boxes), each node made NodeWidth wide by splitting its largest child; medians
+        // on the longest centroid axis for ranges of at most 4 * LeafSize, degenerate or deep
+        // ones, at a multiple of LeafSize for the small. Empty boxes are allowed (they are never
+        // hit) but cost a slot; boxes must be finite otherwise. `order` receives, for each primitive slot s in
         // [0, SlotCount()), the input index laid out there, or NoPrimitive for a padding slot.
         // Traversal reports slots, so callers store their primitives in slot order.
         void Build(std::span<const BVHBox> boxes, std::vector<uint32_t>& order, const BuildOptions& options = {});

@@ -231,29 +231,15 @@ namespace {
         }
         // Partition without branches on the side (Lomuto: every record is swapped with the first
         // right one and the boundary moves past it when it goes left), which a random split would
-        // mispredict half the time; each side's centroid bounds grow by masked centroids.
-        Box4 lc, rc;
+        // mispredict half the time.
         PrimRef* lo = idx;
-        const int axisBit = 1 << bestAxis;
 #if NCL_BVH_SSE2
         const __m128i split = _mm_set1_epi32(bestSplit);
-        const __m128 inf = _mm_set1_ps(Inf);
+        const int axisBit = 1 << bestAxis;
         for (PrimRef* p = idx; p < idx + count; ++p) {
             const PrimRef r = *p;
             const __m128i left = _mm_cmplt_epi32(binner.Bin(r), split);
             const int goesLeft = (_mm_movemask_ps(_mm_castsi128_ps(left)) & axisBit) != 0;
-            const __m128 m = _mm_castsi128_ps(_mm_set1_epi32(-goesLeft));
-            const __m128 c = Centroid2(r).v;
-            // The other side's bounds grow by +inf / -inf, that is not at all; a NaN lane is
-            // dropped by GrowCentroid's operand order.
-            const F4 cl{_mm_or_ps(_mm_and_ps(m, c), _mm_andnot_ps(m, inf))};
-            const F4 ch{_mm_or_ps(_mm_and_ps(m, c), _mm_andnot_ps(m, _mm_sub_ps(_mm_setzero_ps(), inf)))};
-            const F4 rl{_mm_or_ps(_mm_andnot_ps(m, c), _mm_and_ps(m, inf))};
-            const F4 rh{_mm_or_ps(_mm_andnot_ps(m, c), _mm_and_ps(m, _mm_sub_ps(_mm_setzero_ps(), inf)))};
-            lc.lo = BVHDetail::Min(cl, lc.lo);
-            lc.hi = BVHDetail::Max(ch, lc.hi);
-            rc.lo = BVHDetail::Min(rl, rc.lo);
-            rc.hi = BVHDetail::Max(rh, rc.hi);
             *p = *lo;
             *lo = r;
             lo += goesLeft;
@@ -263,13 +249,10 @@ namespace {
             const PrimRef r = *p;
             alignas(16) int b[4];
             binner.Bin(r, b);
-            const bool goesLeft = b[bestAxis] < bestSplit;
-            (goesLeft ? lc : rc).GrowCentroid(r);
             *p = *lo;
             *lo = r;
-            lo += goesLeft ? 1 : 0;
+            lo += b[bestAxis] < bestSplit ? 1 : 0;
         }
-        (void)axisBit;
 #endif
         const uint32_t left = static_cast<uint32_t>(lo - idx);
         if (left == 0 || left == count) {
@@ -281,8 +264,34 @@ namespace {
         for (int b = 0; b < nb; ++b) {
             (b < bestSplit ? leftB.box : rightB.box).Grow(binBox[bestAxis][b]);
         }
-        leftB.centroids = lc;
-        rightB.centroids = rc;
+        // Each part's centroid bounds, the extent its own split bins over, taken from what is known
+        // without a look at its primitives: a centroid lies in its box, so twice the part's box
+        // holds the doubled centroids, and on the split axis the split plane bounds them too.
+        // Looser than the centroids' own bounds by about a box's size, which costs less (in SAH
+        // and in time) than tracking those bounds in the partition.
+        const float plane = cmin[bestAxis] + static_cast<float>(bestSplit) / binner.scale[bestAxis];
+        auto doubled = [](const Box4& b) {
+            alignas(16) float l[4], h[4];
+            BVHDetail::Store(l, b.lo);
+            BVHDetail::Store(h, b.hi);
+            Box4 c;
+            for (int a = 0; a < 4; ++a) {
+                l[a] *= 2.0f;
+                h[a] *= 2.0f;
+            }
+            c.lo = BVHDetail::Load(l);
+            c.hi = BVHDetail::Load(h);
+            return c;
+        };
+        leftB.centroids = doubled(leftB.box);
+        rightB.centroids = doubled(rightB.box);
+        alignas(16) float lh[4], rl[4];
+        BVHDetail::Store(lh, leftB.centroids.hi);
+        BVHDetail::Store(rl, rightB.centroids.lo);
+        lh[bestAxis] = std::min(lh[bestAxis], plane);
+        rl[bestAxis] = std::max(rl[bestAxis], plane);
+        leftB.centroids.hi = BVHDetail::Load(lh);
+        rightB.centroids.lo = BVHDetail::Load(rl);
         return left;
     }
 }
