@@ -234,6 +234,11 @@ namespace {
 }
 
 bool NCL::CSC8503::QuantiseNodes(const BVH8& bvh, std::vector<BVH8QuantisedNode>& out) {
+    if (out.capacity() < bvh.NodeCount()) {
+        out.clear();
+        out.reserve(bvh.NodeCount());
+        PrepareForFirstWrite(out.data(), sizeof(BVH8QuantisedNode) * bvh.NodeCount());
+    }
     out.resize(bvh.NodeCount());
     const BVH8::Node* nodes = bvh.NodeData();
     for (size_t k = 0; k < out.size(); ++k) {

@@ -157,6 +157,19 @@ namespace {
         return static_cast<int32_t>(nodeIndex);
     }
 
+    // shrink_to_fit, the new array's pages mapped in one call.
+    template <class T>
+    void ShrinkToFit(std::vector<T>& v) {
+        if (v.capacity() == v.size()) {
+            return;
+        }
+        std::vector<T> exact;
+        exact.reserve(v.size());
+        PrepareForFirstWrite(exact.data(), sizeof(T) * v.size());
+        exact.assign(v.begin(), v.end());
+        v.swap(exact);
+    }
+
     struct FreeDeleter {
         void operator()(void* p) const { std::free(p); }
     };
@@ -246,12 +259,18 @@ void BVH8::Build(std::span<const BVHBox> boxes, std::vector<uint32_t>& order, co
 
     Tree tree;
     if (threads == 1) {
-        tree.nodes.reserve(n / 5 + 4);
-        tree.leafRanges.reserve(n / 2 + 4);
-        tree.leafParent.reserve(n / 2 + 4);
+        // Room for the usual counts (about n / 19 nodes and n / 3.8 leaf blocks for boxes of
+        // similar sizes), mapped in one call each (PrepareForFirstWrite: on a virtual machine a
+        // page's first write can cost microseconds); a larger tree grows them as push_back would.
+        tree.nodes.reserve(n / 12 + 4);
+        tree.leafRanges.reserve(n / 3 + 4);
+        tree.leafParent.reserve(n / 3 + 4);
+        PrepareForFirstWrite(tree.nodes.data(), sizeof(Node) * tree.nodes.capacity());
+        PrepareForFirstWrite(tree.leafRanges.data(), sizeof(Tree::LeafRange) * tree.leafRanges.capacity());
+        PrepareForFirstWrite(tree.leafParent.data(), sizeof(uint32_t) * tree.leafParent.capacity());
         BuildSubtree(prims, tree, root, NoPrimitive, 0);
-        tree.nodes.shrink_to_fit();
-        tree.leafParent.shrink_to_fit();
+        ShrinkToFit(tree.nodes);
+        ShrinkToFit(tree.leafParent);
     } else {
         // Enough tasks that the threads, taking the largest first, finish close together.
         std::vector<TopNode> top;

@@ -222,7 +222,9 @@ void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects)
     scratchBoxes.clear();
     scratchObjects.clear();
     scratchBoxes.reserve(n);
+    scratchObjects.reserve(n);
     PrepareForFirstWrite(scratchBoxes.data(), sizeof(BVHBox) * n);
+    PrepareForFirstWrite(scratchObjects.data(), sizeof(GameObject*) * n);
     scratchBoxes.resize(n);
     scratchObjects.resize(n);
     struct Part {
@@ -284,6 +286,8 @@ void WorldBVH::FullRebuild(std::span<const std::unique_ptr<GameObject>> objects)
     }
     const unsigned threads = BuildThreads(scratchObjects.size());
     mainTree.Build(scratchBoxes, scratchOrder, {threads});
+    scratchSlotOf.reserve(scratchObjects.size());
+    PrepareForFirstWrite(scratchSlotOf.data(), sizeof(uint32_t) * scratchObjects.size());
     scratchSlotOf.resize(scratchObjects.size());
     for (size_t s = 0; s < scratchOrder.size(); ++s) {
         if (scratchOrder[s] != BVH8::NoPrimitive) {
