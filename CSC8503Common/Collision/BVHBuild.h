@@ -75,10 +75,8 @@ namespace NCL::CSC8503::BVHBuildDetail {
         }
     };
 
-    // A range's bounds: its boxes' union, and a box that holds its doubled centroids (the
-    // binning's extent: exact for a range made by a scan, such as the root or a median's parts;
-    // from the bins and the plane for an SAH split's parts), known where the range is made so that
-    // no split scans its range for them again.
+    // A range's bounds: its boxes' union, and the bounds of its doubled centroids (the binning's
+    // extent), computed where the range is made so that no split scans its range for them again.
     struct Bounds {
         Box4 box;
         Box4 centroids;

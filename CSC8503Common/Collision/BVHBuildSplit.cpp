@@ -18,6 +18,14 @@ namespace {
         return b;
     }
 
+    Box4 CentroidsOf(const PrimRef* prims, uint32_t count) {
+        Box4 c;
+        for (uint32_t i = 0; i < count; ++i) {
+            c.GrowCentroid(prims[i]);
+        }
+        return c;
+    }
+
     // The bins of one SAH split: per axis, (centroid2 - cmin) * scale truncated and clamped to
     // [0, Bins), a NaN centroid (an empty box) in bin 0. One function for binning and
     // partitioning, so both put a primitive in the same bin.
@@ -264,34 +272,10 @@ namespace {
         for (int b = 0; b < nb; ++b) {
             (b < bestSplit ? leftB.box : rightB.box).Grow(binBox[bestAxis][b]);
         }
-        // Each part's centroid bounds, the extent its own split bins over, taken from what is known
-        // without a look at its primitives: a centroid lies in its box, so twice the part's box
-        // holds the doubled centroids, and on the split axis the split plane bounds them too.
-        // Looser than the centroids' own bounds by about a box's size, which costs less (in SAH
-        // and in time) than tracking those bounds in the partition.
-        const float plane = cmin[bestAxis] + static_cast<float>(bestSplit) / binner.scale[bestAxis];
-        auto doubled = [](const Box4& b) {
-            alignas(16) float l[4], h[4];
-            BVHDetail::Store(l, b.lo);
-            BVHDetail::Store(h, b.hi);
-            Box4 c;
-            for (int a = 0; a < 4; ++a) {
-                l[a] *= 2.0f;
-                h[a] *= 2.0f;
-            }
-            c.lo = BVHDetail::Load(l);
-            c.hi = BVHDetail::Load(h);
-            return c;
-        };
-        leftB.centroids = doubled(leftB.box);
-        rightB.centroids = doubled(rightB.box);
-        alignas(16) float lh[4], rl[4];
-        BVHDetail::Store(lh, leftB.centroids.hi);
-        BVHDetail::Store(rl, rightB.centroids.lo);
-        lh[bestAxis] = std::min(lh[bestAxis], plane);
-        rl[bestAxis] = std::max(rl[bestAxis], plane);
-        leftB.centroids.hi = BVHDetail::Load(lh);
-        rightB.centroids.lo = BVHDetail::Load(rl);
+        // Each part's centroid bounds (its own split's extent), in a pass of their own after the
+        // partition: cheaper than growing one side's bounds per record with masks inside it.
+        leftB.centroids = CentroidsOf(idx, left);
+        rightB.centroids = CentroidsOf(idx + left, count - left);
         return left;
     }
 }
