@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <optional>
@@ -157,6 +158,12 @@ int main(int argc, char** argv) {
     const bool avx512 = CpuHasAvx512();
     if (!avx512) {
         std::printf("No AVX-512F on this CPU: the rtcIntersect16 rows are skipped.\n");
+    }
+    {
+        const char* buildThreads = std::getenv("NCL_BVH_BUILD_THREADS");
+        std::printf("Ours builds on %s.\n", buildThreads && *buildThreads
+                                                ? (std::string("NCL_BVH_BUILD_THREADS=") + buildThreads + " thread(s)").c_str()
+                                                : "the machine's threads past 8192 objects (NCL_BVH_BUILD_THREADS unset)");
     }
     std::printf("Load average (1 min) at start: %s.\n", LoadAverage().c_str());
 #ifndef NDEBUG
