@@ -221,11 +221,14 @@ void BVH8::Build(std::span<const BVHBox> boxes, std::vector<uint32_t>& order, co
     unsigned threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     threads = boxes.size() < MinParallelPrims ? 1u : std::min(threads, 64u);
 
-    // Every field is written below, so the array is left uninitialised. Whole 2 MiB pages, so
-    // that all of it can be huge pages (it lives only for the build).
+    // Every field is written below, so the array is left uninitialised. From a megabyte on, whole
+    // 2 MiB pages, so that all of it can be huge pages (it lives only for the build); below that,
+    // cache lines (a fresh 2 MiB page to clear would cost a small build many times its work).
     constexpr size_t Huge = size_t{2} << 20;
-    const size_t primBytes = (sizeof(PrimRef) * n + Huge - 1) & ~(Huge - 1);
-    std::unique_ptr<PrimRef, FreeDeleter> primArray(static_cast<PrimRef*>(std::aligned_alloc(Huge, primBytes)));
+    const size_t exactBytes = sizeof(PrimRef) * n;
+    const size_t alignment = exactBytes >= (size_t{1} << 20) ? Huge : size_t{64};
+    const size_t primBytes = (exactBytes + alignment - 1) & ~(alignment - 1);
+    std::unique_ptr<PrimRef, FreeDeleter> primArray(static_cast<PrimRef*>(std::aligned_alloc(alignment, primBytes)));
     if (!primArray) {
         throw std::bad_alloc();
     }
