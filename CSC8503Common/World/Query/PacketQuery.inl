@@ -21,10 +21,13 @@ struct PacketLanes {
     int nearRow[3], farRow[3];
 
     PacketLanes(const BVHRay* rays, int count) {
-        using namespace BVHDetail;
+        float range[3][8];
         for (int a = 0; a < 3; ++a) {
-            float v[8] = {rays[0].orgNear[a], rays[0].orgNear[a], rays[0].orgFar[a], rays[0].orgFar[a],
-                          rays[0].invNear[a], rays[0].invNear[a], rays[0].invFar[a], rays[0].invFar[a]};
+            float* v = range[a];
+            const float first[4] = {rays[0].orgNear[a], rays[0].orgFar[a], rays[0].invNear[a], rays[0].invFar[a]};
+            for (int k = 0; k < 4; ++k) {
+                v[2 * k] = v[2 * k + 1] = first[k];
+            }
             for (int i = 1; i < count; ++i) {
                 const float x[4] = {rays[i].orgNear[a], rays[i].orgFar[a], rays[i].invNear[a], rays[i].invFar[a]};
                 for (int k = 0; k < 4; ++k) {
@@ -32,18 +35,14 @@ struct PacketLanes {
                     v[2 * k + 1] = std::max(v[2 * k + 1], x[k]);
                 }
             }
-            orgNearLo[a] = Splat(v[0]), orgNearHi[a] = Splat(v[1]);
-            orgFarLo[a] = Splat(v[2]), orgFarHi[a] = Splat(v[3]);
-            invNearLo[a] = Splat(v[4]), invNearHi[a] = Splat(v[5]);
-            invFarLo[a] = Splat(v[6]), invFarHi[a] = Splat(v[7]);
-            nearRow[a] = rays[0].nearRow[a];
-            farRow[a] = rays[0].farRow[a];
         }
+        Set(range, rays[0].nearRow, rays[0].farRow);
     }
-
     // From the ranges directly: per axis {orgNear, orgFar, invNear, invFar} as (lo, hi) pairs, and
     // the rows every ray shares.
-    PacketLanes(const float (&range)[3][8], const int (&near)[3], const int (&far)[3]) {
+    PacketLanes(const float (&range)[3][8], const int (&near)[3], const int (&far)[3]) { Set(range, near, far); }
+
+    void Set(const float (&range)[3][8], const int (&near)[3], const int (&far)[3]) {
         using namespace BVHDetail;
         for (int a = 0; a < 3; ++a) {
             const float* v = range[a];
