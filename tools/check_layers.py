@@ -33,7 +33,7 @@ matches none is a system or third-party header and is ignored, as are <...> incl
 includes inside // or /* */ comments. Files scanned: .h .hpp .cpp .c .inl.
 
 Usage: check_layers.py [--root DIR] [--markdown | --check-readme FILE]
-Exit 0: clean (or markdown printed); 1: violations, cycles or a stale README; 2: bad usage or
+Exit 0: clean (or markdown printed); 1: violations, cycles or a stale layout document; 2: bad usage or
 an unreadable tree.
 """
 import argparse
@@ -329,7 +329,7 @@ def main(argv=None):
     parser.add_argument("--root", default=os.path.dirname(os.path.dirname(
         os.path.abspath(__file__))), help="repository root (default: this script's parent)")
     mode = parser.add_mutually_exclusive_group()
-    mode.add_argument("--markdown", action="store_true", help="print the README Layout section")
+    mode.add_argument("--markdown", action="store_true", help="print the layout table and picture (docs/layout.md)")
     mode.add_argument("--check-readme", metavar="FILE",
                       help=f"fail unless FILE's {MARK_BEGIN} section is the --markdown output")
     args = parser.parse_args(argv)

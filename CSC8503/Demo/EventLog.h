@@ -1,6 +1,6 @@
 #pragma once
-// events.jsonl: one JSON object per ray cast (schema in the README), streamed to disk as the
-// demo runs so that long scripts stay in bounded memory. The file is made new for each run
+// events.jsonl: one JSON object per ray cast (schema in docs/run-outputs.md), streamed to disk
+// as the demo runs so that long scripts stay in bounded memory. The file is made new for each run
 // through the output folder (OutputFolder::CreateStream: a fresh file under a temporary name,
 // renamed over events.jsonl at once, so a link, hard link or FIFO that sat at the name is
 // replaced, never written through), then each line goes out in one write(2) on that descriptor

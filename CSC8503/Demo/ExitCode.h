@@ -1,5 +1,5 @@
 #pragma once
-// The demo's exit codes, as the README's exit-code table and --help list them.
+// The demo's exit codes, as docs/robustness.md's exit-code table and --help list them.
 namespace NCL::CSC8503 {
     enum class ExitCode : int {
         Success = 0,          // the script ran and every expectation held

@@ -9,7 +9,7 @@
 #include <vector>
 
 namespace NCL::CSC8503::Grader {
-    // The grader's exit codes (the README's table; tools/grade.sh adds 3 and 4 before it runs).
+    // The grader's exit codes (docs/grading.md's table; tools/grade.sh adds 3 and 4 before it runs).
     enum class GradeExit : int {
         RequiredPassed = 0,  // every required section passed
         RequiredFailed = 1,  // some required check failed, crashed or ran out of time

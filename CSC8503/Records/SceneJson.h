@@ -1,6 +1,6 @@
 #pragma once
-// The world and the rays as JSON, for --dump-scene and events.jsonl (schemas in the README), so
-// anyone can check a pick independently of this program.
+// The world and the rays as JSON, for --dump-scene and events.jsonl (schemas in
+// docs/run-outputs.md), so anyone can check a pick independently of this program.
 #include "GameWorld.h"
 #include "Vector2.h"
 #include "RayEvent.h"

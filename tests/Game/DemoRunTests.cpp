@@ -39,7 +39,7 @@ namespace DemoRunTests {
         return true;
     }
 
-    // One events.jsonl line against the schema (SceneJson.h / README).
+    // One events.jsonl line against the schema (SceneJson.h / docs/run-outputs.md).
     void ExpectRayEventSchema(const json& e, const std::string& where) {
         SCOPED_TRACE(where);
         ASSERT_TRUE(e.is_object());

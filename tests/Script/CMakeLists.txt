@@ -6,7 +6,7 @@ ncl_add_test_area(ScriptTests
     ScriptParserTests.cpp
     ScriptHostileInputTests.cpp
     ScriptRunnerTests.cpp
-    ScriptLanguageReadmeTests.cpp
+    ScriptLanguageDocTests.cpp
 )
 target_link_libraries(ScriptTests PRIVATE CSC8503Script)
-target_compile_definitions(ScriptTests PRIVATE NCL_README_PATH="${PROJECT_SOURCE_DIR}/README.md")
+target_compile_definitions(ScriptTests PRIVATE NCL_SCRIPT_DOC_PATH="${PROJECT_SOURCE_DIR}/docs/script-language.md")

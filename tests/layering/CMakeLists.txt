@@ -1,4 +1,4 @@
-# The layering check, tools/check_layers.py: the repository itself, the README's Layout section,
+# The layering check, tools/check_layers.py: the repository itself, docs/layout.md's table,
 # and small fixture trees (fixtures/) each proving that one kind of break is found (tier, module
 # rule, module or unit cycle, a standard-library random distribution). Each failure
 # test checks the exit code and the message: expect_exit.py checks both, PASS_REGULAR_EXPRESSION
@@ -9,9 +9,9 @@ set(LAYERING_FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 
 add_test(NAME Layering.Repository
     COMMAND ${Python3_EXECUTABLE} ${LAYERING_CHECK} --root ${PROJECT_SOURCE_DIR})
-add_test(NAME Layering.ReadmeMatches
+add_test(NAME Layering.LayoutDocMatches
     COMMAND ${Python3_EXECUTABLE} ${LAYERING_CHECK} --root ${PROJECT_SOURCE_DIR}
-            --check-readme ${PROJECT_SOURCE_DIR}/README.md)
+            --check-readme ${PROJECT_SOURCE_DIR}/docs/layout.md)
 
 # layering_expect(<name> <exit code> <regex>... ARGS <check_layers.py arguments>...)
 # Regexes must read the same to CMake and to Python: no ';', no '\', '.' for a parenthesis.

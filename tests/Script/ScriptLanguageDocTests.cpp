@@ -1,6 +1,7 @@
-// The README's table of the script language ("### The script language") against the language
-// itself: every command's keyword (ScriptCommandKeywords, one per ScriptCommand alternative) has
-// a row, and every row names a command. NCL_README in the environment replaces the README read.
+// The table of the script language in docs/script-language.md ("## The script language") against
+// the language itself: every command's keyword (ScriptCommandKeywords, one per ScriptCommand
+// alternative) has a row, and every row names a command. NCL_SCRIPT_DOC in the environment
+// replaces the file read.
 #include "ScriptCommand.h"
 
 #include <gtest/gtest.h>
@@ -12,10 +13,10 @@
 #include <string>
 #include <vector>
 
-namespace ScriptLanguageReadmeTests {
-    std::string ReadmePath() {
-        const char* given = std::getenv("NCL_README");
-        return given && *given ? given : NCL_README_PATH;
+namespace ScriptLanguageDocTests {
+    std::string DocPath() {
+        const char* given = std::getenv("NCL_SCRIPT_DOC");
+        return given && *given ? given : NCL_SCRIPT_DOC_PATH;
     }
 
     // The keywords of a first cell: each `...` span's leading lowercase words, so
@@ -47,7 +48,7 @@ namespace ScriptLanguageReadmeTests {
         while (std::getline(in, line)) {
             if (line.rfind("#", 0) == 0) {
                 if (found) break;
-                inSection = line == "### The script language";
+                inSection = line == "## The script language";
                 continue;
             }
             if (!inSection) continue;
@@ -67,13 +68,13 @@ namespace ScriptLanguageReadmeTests {
     }
 }
 
-TEST(ScriptLanguage, ReadmeTableListsEveryCommandOnce) {
-    const std::string path = ScriptLanguageReadmeTests::ReadmePath();
+TEST(ScriptLanguage, DocTableListsEveryCommandOnce) {
+    const std::string path = ScriptLanguageDocTests::DocPath();
     std::ifstream in(path);
     ASSERT_TRUE(in) << "cannot read " << path;
     bool found = false;
-    const std::multiset<std::string> table = ScriptLanguageReadmeTests::TableKeywords(in, found);
-    ASSERT_TRUE(found) << path << " has no table under '### The script language'";
+    const std::multiset<std::string> table = ScriptLanguageDocTests::TableKeywords(in, found);
+    ASSERT_TRUE(found) << path << " has no table under '## The script language'";
     std::set<std::string> language;
     for (const std::string_view k : NCL::CSC8503::ScriptCommandKeywords) {
         language.insert(std::string(k));
